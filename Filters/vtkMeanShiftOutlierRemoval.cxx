@@ -172,14 +172,22 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
     }
   }
 
-  std::vector<unsigned char> isOutlier(n);
   std::vector<double> shift(n);
+  std::vector<double> neighborDistance(n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      pcc::MeanShiftRelativeShifts(original.data(), current.data(), neighbors, begin, end,
+        shift.data(), neighborDistance.data());
+    });
+  const double medianNeighborDistance = pcc::Median(neighborDistance);
+  std::vector<unsigned char> isOutlier(n);
   std::vector<double> spacing(n);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
-      pcc::MeanShiftClassify(original.data(), current.data(), neighbors, this->ThresholdFactor,
-        begin, end, isOutlier.data(), shift.data(), spacing.data());
+      pcc::MeanShiftClassify(shift.data(), neighborDistance.data(), medianNeighborDistance,
+        neighbors, this->ThresholdFactor, begin, end, isOutlier.data(), spacing.data());
     });
   for (vtkIdType i = 0; i < n; ++i)
   {

@@ -4,13 +4,16 @@
  *
  * Every point is moved NumberOfShifts times (b, all points together) to the mean of its
  * NumberOfNeighbors (k) nearest neighbours; the neighbours are found once, on the input points,
- * and the shifted positions of those same neighbours are averaged at each step. A point is an
- * outlier when its total shift d exceeds ThresholdFactor (s) times dbar, the mean distance of its
- * shifted neighbours to their centroid (the spread of the shifted neighbourhood): a point on the
- * surface barely moves, a stray point is pulled a long way towards the surface. Points on the
- * open boundary of a surface also move inwards, by a fraction of the neighbourhood size. Defaults b
- * = 3, k = 20, s = 3 (the paper's). With fewer than k + 1 points every point uses all the others; a
- * single point, or points that all coincide, are no outliers (d = dbar = 0).
+ * and the shifted positions of those same neighbours are averaged at each step. With Delta the
+ * total shift of a point, d = |Delta - the mean Delta of its neighbours| (its shift relative to
+ * its neighbourhood: on a curved patch or near an open boundary all points drift alike, and an
+ * outlier near the surface moves no farther than that drift) and dbar = the median d of its
+ * neighbours, a point is an outlier when d > ThresholdFactor (s) x dbar, or when its mean
+ * distance to its neighbours exceeds s times the median of that over all points (a far cluster
+ * of stray points shifts as a whole, but it is sparse). Kernels/MeanShift.h has the formulas,
+ * docs/ALGORITHM.md why this reading. Defaults b = 3, k = 20, s = 3 (the paper's). With fewer
+ * than k + 1 points every point uses all the others; a single point, or points that all
+ * coincide, are no outliers (every figure is 0).
  *
  * The outliers go to the second output when GenerateOutliers is on. Both outputs carry one
  * vertex cell per point and the input's point data. Bad input (a NaN, infinite or larger than
@@ -56,9 +59,9 @@ public:
 
   ///@{
   /**
-   * Threshold factor s: a point is an outlier when its shift exceeds s times the mean distance
-   * of its shifted neighbours to their centroid. Default 3, range (0, 100] (a value
-   * at or below 0 is raised to 1e-6).
+   * Threshold factor s: a point is an outlier when its relative shift exceeds s times the
+   * median of its neighbours', or its mean neighbour distance s times the median of all points'.
+   * Default 3, range (0, 100] (a value at or below 0 is raised to 1e-6).
    */
   vtkSetClampMacro(ThresholdFactor, double, 1e-6, 100.0);
   vtkGetMacro(ThresholdFactor, double);

@@ -79,17 +79,22 @@ std::vector<unsigned char> Flags(vtkDataArray* array, vtkIdType n, unsigned char
   return flags;
 }
 
-// The `count` ids of [0, n) with the smallest counter-based keys, in increasing id order.
-std::vector<vtkIdType> Draw(vtkIdType n, vtkIdType count, std::uint64_t seed)
+// The `count` ids of [0, n) with the smallest keys E_i x weight(i), E_i = -log(U_i) standard
+// exponential draws of the counter-based stream, in increasing id order: a random draw without
+// replacement where id i comes with probability proportional to 1 / weight(i) (Efraimidis and
+// Spirakis' keys; a constant weight is the uniform draw).
+template<typename Weight>
+std::vector<vtkIdType> Draw(vtkIdType n, vtkIdType count, std::uint64_t seed, Weight weight)
 {
-  std::vector<std::pair<std::uint64_t, vtkIdType>> keys(static_cast<std::size_t>(n));
+  std::vector<std::pair<double, vtkIdType>> keys(static_cast<std::size_t>(n));
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        keys[i] = { pcc::CounterRandom(seed, DrawStream, static_cast<std::uint64_t>(i)).NextU64(),
-          i };
+        pcc::CounterRandom random(seed, DrawStream, static_cast<std::uint64_t>(i));
+        // 1 - U is in (0, 1]: the logarithm is finite.
+        keys[i] = { -std::log(1.0 - random.Uniform()) * weight(i), i };
       }
     });
   // Pairs compare the id on equal keys: a strict total order, so the draw is unique.
@@ -101,6 +106,53 @@ std::vector<vtkIdType> Draw(vtkIdType n, vtkIdType count, std::uint64_t seed)
   }
   std::sort(ids.begin(), ids.end());
   return ids;
+}
+
+// Mean over the particles of the mean distance to their k nearest other particles (Lavg).
+double AverageSpacing(std::vector<double>& particles, int k)
+{
+  const vtkIdType n = static_cast<vtkIdType>(particles.size() / 3);
+  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(set);
+  locator->BuildLocator();
+  std::vector<double> spacing(static_cast<std::size_t>(n));
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = localIds.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double* x = &particles[3 * i];
+        locator->FindClosestNPoints(k + 1, x, ids);
+        // Sorted by distance; the particle itself is among them unless k + 1 duplicates are.
+        double sum = 0.0;
+        int used = 0;
+        for (vtkIdType m = 0; m < ids->GetNumberOfIds() && used < k; ++m)
+        {
+          const vtkIdType q = ids->GetId(m);
+          if (q != i)
+          {
+            sum += std::sqrt(pcc::detail::Distance2(x, &particles[3 * q]));
+            ++used;
+          }
+        }
+        spacing[i] = used > 0 ? sum / used : 0.0;
+      }
+    });
+  return pcc::Mean(spacing);
+}
+
+// The coordinates of the points `ids` of `points`.
+std::vector<double> Gather(const std::vector<double>& points, const std::vector<vtkIdType>& ids)
+{
+  std::vector<double> gathered(3 * ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    std::copy_n(&points[3 * ids[i]], 3, &gathered[3 * i]);
+  }
+  return gathered;
 }
 
 } // namespace
@@ -155,6 +207,11 @@ int vtkWLOPFilter::RequestData(
     return 1;
   }
   std::vector<double> points = Coordinates(input->GetPoints());
+  vtkSmartPointer<vtkPolyData> pointSet = WrapCoordinates(points);
+  vtkNew<vtkStaticPointLocator> pointLocator;
+  pointLocator->SetDataSet(pointSet);
+  pointLocator->BuildLocator();
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
 
   // --- The initial particles: port 1, or drawn from the input.
   std::vector<double> particles;
@@ -192,16 +249,41 @@ int vtkWLOPFilter::RequestData(
                                         << " input points gives no particle.");
       return 1;
     }
-    const std::vector<vtkIdType> ids =
-      Draw(numberOfPoints, count, static_cast<std::uint64_t>(this->RandomSeed));
+    const std::uint64_t seed = static_cast<std::uint64_t>(this->RandomSeed);
+    std::vector<vtkIdType> ids = Draw(numberOfPoints, count, seed, [](vtkIdType) { return 1.0; });
+    if (this->CompensateDrawDensity && count < numberOfPoints && count > 1)
+    {
+      // Redraw with probability inversely proportional to the input density, counted within
+      // half the spacing of the uniform draw (about one particle spacing: some 45 points at 5 %),
+      // so that the particles start evenly spread and WLOP, which moves them by a fraction of
+      // the spacing per iteration, does not have to carry them across the density gradient.
+      std::vector<double> uniform = Gather(points, ids);
+      const int k = static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, count - 1));
+      const double radius = 0.5 * AverageSpacing(uniform, k);
+      std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
+      if (radius > 0.0)
+      {
+        vtkSMPTools::For(0, numberOfPoints,
+          [&](vtkIdType begin, vtkIdType end)
+          {
+            vtkIdList* neighbours = localIds.Local();
+            for (vtkIdType j = begin; j < end; ++j)
+            {
+              pointLocator->FindPointsWithinRadius(radius, &points[3 * j], neighbours);
+              crowding[j] =
+                static_cast<double>(std::max<vtkIdType>(neighbours->GetNumberOfIds(), 1));
+            }
+          });
+      }
+      ids = Draw(numberOfPoints, count, seed, [&](vtkIdType j) { return crowding[j]; });
+    }
     vtkDataArray* frozenArray = input->GetPointData()->GetArray("Frozen");
     hasFrozen = frozenArray != nullptr;
-    particles.resize(3 * ids.size());
+    particles = Gather(points, ids);
     alive.assign(ids.size(), 1);
     frozen.assign(ids.size(), 0);
     for (std::size_t i = 0; i < ids.size(); ++i)
     {
-      std::copy_n(&points[3 * ids[i]], 3, &particles[3 * i]);
       frozen[i] = frozenArray && frozenArray->GetComponent(ids[i], 0) != 0.0 ? 1 : 0;
     }
   }
@@ -216,38 +298,9 @@ int vtkWLOPFilter::RequestData(
       vtkErrorMacro("The automatic support radius needs at least 2 particles; set SupportRadius.");
       return 1;
     }
-    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
-    vtkNew<vtkStaticPointLocator> locator;
-    locator->SetDataSet(set);
-    locator->BuildLocator();
     const int k =
       static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, numberOfParticles - 1));
-    std::vector<double> spacing(static_cast<std::size_t>(numberOfParticles));
-    vtkSMPThreadLocalObject<vtkIdList> localIds;
-    vtkSMPTools::For(0, numberOfParticles,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        vtkIdList* ids = localIds.Local();
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          const double* x = &particles[3 * i];
-          locator->FindClosestNPoints(k + 1, x, ids);
-          // Sorted by distance; the particle itself is among them unless k + 1 duplicates are.
-          double sum = 0.0;
-          int used = 0;
-          for (vtkIdType n = 0; n < ids->GetNumberOfIds() && used < k; ++n)
-          {
-            const vtkIdType q = ids->GetId(n);
-            if (q != i)
-            {
-              sum += std::sqrt(pcc::detail::Distance2(x, &particles[3 * q]));
-              ++used;
-            }
-          }
-          spacing[i] = used > 0 ? sum / used : 0.0;
-        }
-      });
-    this->ComputedAverageSpacing = pcc::Mean(spacing);
+    this->ComputedAverageSpacing = AverageSpacing(particles, k);
     h = this->SupportRadiusFactor * this->ComputedAverageSpacing;
     if (!(h > 0.0))
     {
@@ -258,13 +311,9 @@ int vtkWLOPFilter::RequestData(
     }
   }
   this->ComputedSupportRadius = h;
+  const double cutoff = pcc::WLOPCutoff(h);
 
   // --- The input density v_j, once.
-  vtkSmartPointer<vtkPolyData> pointSet = WrapCoordinates(points);
-  vtkNew<vtkStaticPointLocator> pointLocator;
-  pointLocator->SetDataSet(pointSet);
-  pointLocator->BuildLocator();
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
   std::vector<double> inputDensity;
   if (this->UseInputDensity)
   {
@@ -283,7 +332,7 @@ int vtkWLOPFilter::RequestData(
           {
             return;
           }
-          pointLocator->FindPointsWithinRadius(h, &points[3 * j], ids);
+          pointLocator->FindPointsWithinRadius(cutoff, &points[3 * j], ids);
           inputDensity[j] = pcc::WLOPDensity(points.data(), j, ids->GetPointer(0),
             static_cast<std::size_t>(ids->GetNumberOfIds()), h);
         }
@@ -295,30 +344,31 @@ int vtkWLOPFilter::RequestData(
   }
   const double* v = this->UseInputDensity ? inputDensity.data() : nullptr;
 
-  // --- The iterations: Jacobi, every move from the previous positions.
+  // --- The iterations: Jacobi, every move from the previous positions. One step with repulsion
+  // weight `mu` moves the particles to `next`, swaps, and returns the largest move.
   std::vector<double> next(particles.size());
   std::vector<double> particleDensity(static_cast<std::size_t>(numberOfParticles));
   vtkSMPThreadLocalObject<vtkIdList> localPointIds;
-  const double mu = this->RepulsionMu;
-  this->UpdateProgress(0.0);
-  for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
+  const auto step = [&](double mu)
   {
     vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
     vtkNew<vtkStaticPointLocator> locator;
-    locator->SetDataSet(set);
-    locator->BuildLocator();
-
-    vtkSMPTools::For(0, numberOfParticles,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        vtkIdList* ids = localIds.Local();
-        for (vtkIdType q = begin; q < end; ++q)
+    if (mu > 0.0)
+    {
+      locator->SetDataSet(set);
+      locator->BuildLocator();
+      vtkSMPTools::For(0, numberOfParticles,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          locator->FindPointsWithinRadius(h, &particles[3 * q], ids);
-          particleDensity[q] = pcc::WLOPDensity(particles.data(), q, ids->GetPointer(0),
-            static_cast<std::size_t>(ids->GetNumberOfIds()), h);
-        }
-      });
+          vtkIdList* ids = localIds.Local();
+          for (vtkIdType q = begin; q < end; ++q)
+          {
+            locator->FindPointsWithinRadius(cutoff, &particles[3 * q], ids);
+            particleDensity[q] = pcc::WLOPDensity(particles.data(), q, ids->GetPointer(0),
+              static_cast<std::size_t>(ids->GetNumberOfIds()), h);
+          }
+        });
+    }
 
     vtkSMPThreadLocal<double> localMaximumMove(0.0);
     vtkSMPTools::For(0, numberOfParticles,
@@ -336,8 +386,15 @@ int vtkWLOPFilter::RequestData(
             std::copy_n(x, 3, y);
             continue;
           }
-          pointLocator->FindPointsWithinRadius(h, x, pointIds);
-          locator->FindPointsWithinRadius(h, x, particleIds);
+          pointLocator->FindPointsWithinRadius(cutoff, x, pointIds);
+          if (mu > 0.0)
+          {
+            locator->FindPointsWithinRadius(cutoff, x, particleIds);
+          }
+          else
+          {
+            particleIds->Reset();
+          }
           pcc::WLOPUpdate(x, i, points.data(), v, pointIds->GetPointer(0),
             static_cast<std::size_t>(pointIds->GetNumberOfIds()), particles.data(),
             particleDensity.data(), particleIds->GetPointer(0),
@@ -345,24 +402,35 @@ int vtkWLOPFilter::RequestData(
           maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(x, y)));
         }
       });
+    particles.swap(next);
     // The maximum does not depend on the order the threads' values are combined in.
     double maximumMove = 0.0;
     for (double m : localMaximumMove)
     {
       maximumMove = std::max(maximumMove, m);
     }
-    particles.swap(next);
+    return maximumMove;
+  };
+
+  const int steps = this->NumberOfIterations + (this->FinalProjection ? 1 : 0);
+  this->UpdateProgress(0.0);
+  for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
+  {
+    this->FinalMaximumMove = step(this->RepulsionMu);
     this->NumberOfIterationsRun = iteration + 1;
-    this->FinalMaximumMove = maximumMove;
-    this->UpdateProgress(static_cast<double>(iteration + 1) / this->NumberOfIterations);
+    this->UpdateProgress(static_cast<double>(iteration + 1) / steps);
     if (this->CheckAbort())
     {
       return 1;
     }
-    if (maximumMove < this->ConvergenceTolerance * h)
+    if (this->FinalMaximumMove < this->ConvergenceTolerance * h)
     {
       break;
     }
+  }
+  if (this->FinalProjection && this->NumberOfIterationsRun > 0)
+  {
+    step(0.0);
   }
 
   // --- Output.
@@ -404,6 +472,8 @@ void vtkWLOPFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "UseInputDensity: " << (this->UseInputDensity ? "On" : "Off") << "\n";
+  os << indent << "CompensateDrawDensity: " << (this->CompensateDrawDensity ? "On" : "Off") << "\n";
+  os << indent << "FinalProjection: " << (this->FinalProjection ? "On" : "Off") << "\n";
   os << indent << "ComputedSupportRadius: " << this->ComputedSupportRadius << "\n";
   os << indent << "ComputedAverageSpacing: " << this->ComputedAverageSpacing << "\n";
   os << indent << "NumberOfIterationsRun: " << this->NumberOfIterationsRun << "\n";

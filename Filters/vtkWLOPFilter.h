@@ -12,15 +12,18 @@
  * Input port 0: the point set P (any vtkPointSet). Optional input port 1: the initial particles,
  * with an "Alive" array (nonzero = may move; no array = all alive). Without port 1 the filter
  * draws NumberOfParticles points of P (or, when that is 0, round(ParticleFraction x |P|)) at
- * random: the ones with the smallest pcc::CounterRandom(RandomSeed) keys, kept in input order.
+ * random (pcc::CounterRandom(RandomSeed) keys; with CompensateDrawDensity, with probability
+ * inversely proportional to the local density of P), kept in input order.
  * Particles whose "Frozen" array (from port 1, or carried from P for drawn particles) is nonzero
  * never move; neither do the ones not Alive; both still repel the others.
  *
  * The support radius h is SupportRadius, or when that is 0, SupportRadiusFactor x Lavg with Lavg
  * the mean distance of a particle to its 20 nearest particles (on the initial particles). Every
- * sum is truncated at h (theta(h) = e^-16). v_j is computed once, w_q at every iteration. An
- * iteration moves all particles from the previous positions (Jacobi); the filter stops after
- * NumberOfIterations, or earlier when the largest move is below ConvergenceTolerance x h.
+ * sum is truncated at 3h/4 (theta = e^-9 there; Kernels/WLOP.h). v_j is computed once, w_q at
+ * every iteration. An iteration moves all particles from the previous positions (Jacobi); the
+ * filter stops after NumberOfIterations, or earlier when the largest move is below
+ * ConvergenceTolerance x h, and then (FinalProjection, the default) projects them once by the
+ * attraction alone.
  *
  * Output: the particles as double points, with "Alive" (unsigned char) and, when the particles
  * had one, "Frozen" (unsigned char), and one vertex cell per particle. Other arrays are not
@@ -147,6 +150,34 @@ public:
 
   ///@{
   /**
+   * Draw the particles (when port 1 is empty) with probability inversely proportional to the
+   * local input density, so they start evenly spread even where the scan is not: on a plane with
+   * a 10:1 density gradient a uniform draw still has a 4:1 gradient after 20 iterations (WLOP
+   * moves a particle by a fraction of the spacing per iteration), the compensated draw none.
+   * Off by default, as the paper: outliers are sparse too, and the compensated draw picks them
+   * 4 to 8 times as often (42 % of the particles of a scan with 20 % near outliers, 56 % with
+   * 5 % box outliers). Use it on clean scans of uneven density.
+   */
+  vtkSetMacro(CompensateDrawDensity, vtkTypeBool);
+  vtkGetMacro(CompensateDrawDensity, vtkTypeBool);
+  vtkBooleanMacro(CompensateDrawDensity, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * After the iterations, move the particles once more by the attraction alone (mu = 0): the
+   * projection onto the input. The repulsion of the last iteration displaces each particle by up
+   * to mu x its spacing, also off the surface (by mu x the particle's height over its
+   * neighbours); the projection removes that and halves the distance to the true surface of a
+   * noisy sphere while the spread stays even (docs/ALGORITHM.md). Default on.
+   */
+  vtkSetMacro(FinalProjection, vtkTypeBool);
+  vtkGetMacro(FinalProjection, vtkTypeBool);
+  vtkBooleanMacro(FinalProjection, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Results of the last update: the support radius h used, the average spacing Lavg of the
    * initial particles (0 when h was set and so not measured), the iterations run, and the
    * largest particle move of the last iteration (world units).
@@ -174,6 +205,8 @@ protected:
   int NumberOfIterations = 20;
   double ConvergenceTolerance = 1e-3;
   vtkTypeBool UseInputDensity = true;
+  vtkTypeBool CompensateDrawDensity = false;
+  vtkTypeBool FinalProjection = true;
 
   double ComputedSupportRadius = 0.0;
   double ComputedAverageSpacing = 0.0;

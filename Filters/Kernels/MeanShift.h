@@ -1,11 +1,20 @@
-// The mean-shift outlier test of the paper's Section IV-B (its listing is cut; the reading is in
-// docs/ALGORITHM.md). Header-only, no VTK.
+// The mean-shift outlier test of the paper's Section IV-B (its listing is cut; the reading and
+// the measurements behind it are in docs/ALGORITHM.md). Header-only, no VTK.
 //
 // Each point x_i is moved b times, all points together (Jacobi: step t reads only the positions
-// of step t - 1), to the mean of the current positions of its neighbours. The neighbour sets are
-// found once, on the original points, and the point itself is not among them. With
-// d_i = |x_i^b - x_i^0| and dbar_i the mean distance of the shifted neighbours of x_i to their
-// centroid, x_i is an outlier when d_i > s dbar_i.
+// of step t - 1), to the mean of the current positions of its neighbours N(i). The neighbour sets
+// are found once, on the original points, and the point itself is not among them. Then, with
+// Delta_i = x_i^b - x_i^0:
+// - d_i = |Delta_i - mean_{j in N(i)} Delta_j|, the shift of x_i relative to the shift of its
+//   neighbourhood. On a curved or bounded patch every point drifts the same way (inwards, away
+//   from the edge) by about as much as an outlier near the surface moves; that common drift is
+//   what the raw shift |Delta_i| mostly measures, so it cannot tell the two apart.
+// - dbar_i = the median of d_j over j in N(i): the typical relative shift around x_i, computed
+//   locally so that it adapts to the spacing (the paper's remark).
+// - x_i is an outlier when d_i > s dbar_i, or when it is isolated: its mean distance to its
+//   neighbours exceeds s times the median of that distance over all points (a cluster of stray
+//   points far from the surface shifts as a whole and has large dbar, but is sparse).
+// Strict comparisons keep points whose figures are all 0 (coincident neighbours) inliers.
 //
 // The functions work on ranges [begin, end) of point indices and write only the entries of their
 // range, so a caller may run them in parallel; sums run in neighbour order, so a result depends
@@ -13,9 +22,11 @@
 #ifndef pcc_MeanShift_h
 #define pcc_MeanShift_h
 
+#include "Statistics.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 namespace pcc
@@ -72,63 +83,73 @@ inline void MeanShiftStep(const double* in, const NeighborLists& neighbors, doub
 }
 
 /**
- * The local spacing dbar_i: the mean distance of the shifted positions of the neighbours of
- * point i to their own centroid (the spread of the shifted neighbourhood). 0 without neighbours.
+ * For the points [begin, end): relativeShift[i] = d_i (see the file comment) from the original
+ * and shifted positions, and neighborDistance[i] = the mean distance of x_i^0 to its neighbours
+ * (0 without neighbours).
  */
-inline double ShiftedNeighborSpacing(
-  const double* shifted, const NeighborLists& neighbors, std::int64_t i)
-{
-  const std::int64_t first = neighbors.Offsets[i];
-  const std::int64_t last = neighbors.Offsets[i + 1];
-  if (first == last)
-  {
-    return 0.0;
-  }
-  double centroid[3] = { 0.0, 0.0, 0.0 };
-  for (std::int64_t n = first; n < last; ++n)
-  {
-    const double* p = shifted + 3 * neighbors.Ids[n];
-    for (int c = 0; c < 3; ++c)
-    {
-      centroid[c] += p[c];
-    }
-  }
-  const double count = static_cast<double>(last - first);
-  for (int c = 0; c < 3; ++c)
-  {
-    centroid[c] /= count;
-  }
-  double sum = 0.0;
-  for (std::int64_t n = first; n < last; ++n)
-  {
-    const double* p = shifted + 3 * neighbors.Ids[n];
-    const double dx = p[0] - centroid[0];
-    const double dy = p[1] - centroid[1];
-    const double dz = p[2] - centroid[2];
-    sum += std::sqrt(dx * dx + dy * dy + dz * dz);
-  }
-  return sum / count;
-}
-
-/**
- * The outlier test for the points [begin, end): shift[i] = d_i = |shifted_i - original_i|,
- * spacing[i] = dbar_i, isOutlier[i] = (d_i > threshold dbar_i). The strict comparison keeps a
- * point whose shift and spacing are both 0 (all neighbours coincident) an inlier.
- */
-inline void MeanShiftClassify(const double* original, const double* shifted,
-  const NeighborLists& neighbors, double threshold, std::int64_t begin, std::int64_t end,
-  unsigned char* isOutlier, double* shift, double* spacing)
+inline void MeanShiftRelativeShifts(const double* original, const double* shifted,
+  const NeighborLists& neighbors, std::int64_t begin, std::int64_t end, double* relativeShift,
+  double* neighborDistance)
 {
   for (std::int64_t i = begin; i < end; ++i)
   {
-    const double dx = shifted[3 * i] - original[3 * i];
-    const double dy = shifted[3 * i + 1] - original[3 * i + 1];
-    const double dz = shifted[3 * i + 2] - original[3 * i + 2];
-    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double dbar = ShiftedNeighborSpacing(shifted, neighbors, i);
-    shift[i] = d;
-    spacing[i] = dbar;
-    isOutlier[i] = d > threshold * dbar ? 1 : 0;
+    const std::int64_t first = neighbors.Offsets[i];
+    const std::int64_t last = neighbors.Offsets[i + 1];
+    double delta[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      delta[c] = shifted[3 * i + c] - original[3 * i + c];
+    }
+    double meanDelta[3] = { 0.0, 0.0, 0.0 };
+    double distance = 0.0;
+    for (std::int64_t n = first; n < last; ++n)
+    {
+      const std::int64_t j = neighbors.Ids[n];
+      double d2 = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        meanDelta[c] += shifted[3 * j + c] - original[3 * j + c];
+        const double e = original[3 * j + c] - original[3 * i + c];
+        d2 += e * e;
+      }
+      distance += std::sqrt(d2);
+    }
+    const double count = static_cast<double>(std::max<std::int64_t>(last - first, 1));
+    double d2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double e = delta[c] - (last > first ? meanDelta[c] / count : delta[c]);
+      d2 += e * e;
+    }
+    relativeShift[i] = std::sqrt(d2);
+    neighborDistance[i] = distance / count;
+  }
+}
+
+/**
+ * The outlier test for the points [begin, end), from MeanShiftRelativeShifts' figures and the
+ * median of neighborDistance over all points: spacing[i] = dbar_i, isOutlier[i] as in the file
+ * comment with s = `threshold`.
+ */
+inline void MeanShiftClassify(const double* relativeShift, const double* neighborDistance,
+  double medianNeighborDistance, const NeighborLists& neighbors, double threshold,
+  std::int64_t begin, std::int64_t end, unsigned char* isOutlier, double* spacing)
+{
+  std::vector<double> scratch;
+  for (std::int64_t i = begin; i < end; ++i)
+  {
+    const std::int64_t first = neighbors.Offsets[i];
+    const std::int64_t last = neighbors.Offsets[i + 1];
+    scratch.clear();
+    for (std::int64_t n = first; n < last; ++n)
+    {
+      scratch.push_back(relativeShift[neighbors.Ids[n]]);
+    }
+    spacing[i] = scratch.empty() ? 0.0 : PercentileInPlace(scratch, 50.0);
+    isOutlier[i] = relativeShift[i] > threshold * spacing[i] ||
+        neighborDistance[i] > threshold * medianNeighborDistance
+      ? 1
+      : 0;
   }
 }
 
@@ -136,8 +157,9 @@ inline void MeanShiftClassify(const double* original, const double* shifted,
 struct MeanShiftResult
 {
   std::vector<unsigned char> IsOutlier;
-  std::vector<double> Shift;   ///< d_i
-  std::vector<double> Spacing; ///< dbar_i
+  std::vector<double> Shift;            ///< d_i
+  std::vector<double> Spacing;          ///< dbar_i
+  std::vector<double> NeighborDistance; ///< mean distance to the neighbours
 };
 
 /**
@@ -160,8 +182,12 @@ inline MeanShiftResult MeanShiftOutliers(const std::vector<double>& xyz,
   result.IsOutlier.resize(n);
   result.Shift.resize(n);
   result.Spacing.resize(n);
-  MeanShiftClassify(xyz.data(), current.data(), neighbors, threshold, 0, n, result.IsOutlier.data(),
-    result.Shift.data(), result.Spacing.data());
+  result.NeighborDistance.resize(n);
+  MeanShiftRelativeShifts(xyz.data(), current.data(), neighbors, 0, n, result.Shift.data(),
+    result.NeighborDistance.data());
+  MeanShiftClassify(result.Shift.data(), result.NeighborDistance.data(),
+    Median(result.NeighborDistance), neighbors, threshold, 0, n, result.IsOutlier.data(),
+    result.Spacing.data());
   return result;
 }
 

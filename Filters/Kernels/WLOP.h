@@ -3,10 +3,13 @@
 // theta). Header-only, no VTK.
 //
 // With support radius h, theta(r) = exp(-16 r^2 / h^2). Every sum runs over the neighbours closer
-// than h only: theta(h) = e^-16 ~ 1.1e-7, so the truncated terms change a weight by less than
-// that relative amount per neighbour, and a radius query bounds the work (the standard choice).
+// than the cut-off c = WLOPCutoffFraction x h = 3h/4 only, where theta(c) = e^-9 ~ 1.2e-4: on a
+// surface the weight beyond c is a fraction e^-9 of a density sum and erfc(3) ~ 2.2e-5 of an
+// attraction or repulsion sum (whose 1/r cancels the 2 pi r of the area element), far below any
+// sampling noise, and a query of radius 3h/4 returns 0.56 x the neighbours of one of radius h:
+// the density pass over the input, the dominant cost, is that much faster.
 //
-// - Input density: v_j = 1 + sum_{l != j, |p_j - p_l| < h} theta(|p_j - p_l|).
+// - Input density: v_j = 1 + sum_{l != j, |p_j - p_l| < c} theta(|p_j - p_l|).
 // - Particle density: w_q likewise over the particles.
 // - One update of particle x_i (r_ij = |x_i - p_j|, r_iq = |x_i - x_q|):
 //     x_i <- [sum_j p_j theta_ij / (v_j r_ij)] / [sum_j theta_ij / (v_j r_ij)]
@@ -29,6 +32,15 @@ namespace pcc
 /// Distances below this fraction of h count as coincident (see the file comment).
 constexpr double WLOPMinimumDistanceFraction = 1e-6;
 
+/// Sums run over neighbours closer than this fraction of h (see the file comment).
+constexpr double WLOPCutoffFraction = 0.75;
+
+/// The cut-off radius of every WLOP sum for support radius h: query neighbours within it.
+inline double WLOPCutoff(double h)
+{
+  return WLOPCutoffFraction * h;
+}
+
 /// theta(r) = exp(-16 r^2 / h^2), h > 0.
 inline double WLOPTheta(double r, double h)
 {
@@ -48,8 +60,8 @@ inline double Distance2(const double* a, const double* b)
 
 /**
  * Density 1 + sum theta(|c_self - c_l|) over the entries l of `neighbors` (count ids into the xyz
- * triples `coordinates`) other than `self` and closer than h to c_self. Serves both v_j (over the
- * input points) and w_q (over the particles).
+ * triples `coordinates`) other than `self` and closer than WLOPCutoff(h) to c_self. Serves both v_j
+ * (over the input points) and w_q (over the particles).
  */
 template<typename Index>
 double WLOPDensity(
@@ -57,6 +69,7 @@ double WLOPDensity(
 {
   const double* c = coordinates + 3 * self;
   const double h2 = h * h;
+  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   double density = 1.0;
   for (std::size_t n = 0; n < count; ++n)
   {
@@ -66,7 +79,7 @@ double WLOPDensity(
       continue;
     }
     const double r2 = detail::Distance2(c, coordinates + 3 * l);
-    if (r2 < h2)
+    if (r2 < cutoff2)
     {
       density += std::exp(-16.0 * r2 / h2);
     }
@@ -84,9 +97,10 @@ double WLOPDensity(
  *   their densities w_q and the ids of the candidates near x.
  * - h: support radius; mu: repulsion weight, in [0, 0.5).
  *
- * Candidates at h or farther are ignored. Writes the new position to `result` and returns true;
- * returns false, with `result` = x, when no input point is closer than h (the attraction, and so
- * the update, is undefined there: the particle stays).
+ * Candidates at WLOPCutoff(h) or farther are ignored; mu = 0 gives the attraction alone (the
+ * projection onto the input). Writes the new position to `result` and returns true; returns
+ * false, with `result` = x, when no input point is within the cut-off (the attraction, and so the
+ * update, is undefined there: the particle stays).
  */
 template<typename Index>
 bool WLOPUpdate(const double x[3], Index self, const double* points, const double* pointDensity,
@@ -95,6 +109,7 @@ bool WLOPUpdate(const double x[3], Index self, const double* points, const doubl
   double mu, double result[3])
 {
   const double h2 = h * h;
+  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   const double rMin = WLOPMinimumDistanceFraction * h;
 
   double attraction[3] = { 0.0, 0.0, 0.0 };
@@ -104,7 +119,7 @@ bool WLOPUpdate(const double x[3], Index self, const double* points, const doubl
     const Index j = pointIds[n];
     const double* p = points + 3 * j;
     const double r2 = detail::Distance2(x, p);
-    if (r2 >= h2)
+    if (r2 >= cutoff2)
     {
       continue;
     }
@@ -135,7 +150,7 @@ bool WLOPUpdate(const double x[3], Index self, const double* points, const doubl
     }
     const double* xq = particles + 3 * q;
     const double r2 = detail::Distance2(x, xq);
-    if (r2 >= h2)
+    if (r2 >= cutoff2)
     {
       continue;
     }
@@ -160,6 +175,57 @@ bool WLOPUpdate(const double x[3], Index self, const double* points, const doubl
     }
   }
   return true;
+}
+
+/**
+ * The repulsion term of WLOPUpdate alone, as a displacement of the particle at `x` (index `self`,
+ * skipped):
+ *   l = mu [sum_{q != self} w_q theta_iq (x - x_q) / r_iq] / [sum_{q != self} w_q theta_iq / r_iq]
+ * over the candidates closer than WLOPCutoff(h), coincident ones skipped, exactly as in
+ * WLOPUpdate (the same sums in the same order: the result equals WLOPUpdate's second term bit for
+ * bit). The paper's repulsion operator (Section IV-C, eq. (1); Kernels/Repulsion.h) moves a
+ * particle by the tangential part of l. Writes l to `result` and returns true; returns false,
+ * with l = 0, when no other particle is within the cut-off.
+ */
+template<typename Index>
+bool WLOPRepulsion(const double x[3], Index self, const double* particles,
+  const double* particleDensity, const Index* particleIds, std::size_t particleCount, double h,
+  double mu, double result[3])
+{
+  const double h2 = h * h;
+  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
+  const double rMin = WLOPMinimumDistanceFraction * h;
+  double repulsion[3] = { 0.0, 0.0, 0.0 };
+  double repulsionWeight = 0.0;
+  for (std::size_t n = 0; n < particleCount; ++n)
+  {
+    const Index q = particleIds[n];
+    if (q == self)
+    {
+      continue;
+    }
+    const double* xq = particles + 3 * q;
+    const double r2 = detail::Distance2(x, xq);
+    if (r2 >= cutoff2)
+    {
+      continue;
+    }
+    const double r = std::sqrt(r2);
+    if (r < rMin)
+    {
+      continue;
+    }
+    const double weight = particleDensity[q] * std::exp(-16.0 * r2 / h2) / r;
+    repulsion[0] += weight * (x[0] - xq[0]);
+    repulsion[1] += weight * (x[1] - xq[1]);
+    repulsion[2] += weight * (x[2] - xq[2]);
+    repulsionWeight += weight;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    result[c] = repulsionWeight > 0.0 ? mu * repulsion[c] / repulsionWeight : 0.0;
+  }
+  return repulsionWeight > 0.0;
 }
 
 } // namespace pcc

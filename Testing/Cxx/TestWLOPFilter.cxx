@@ -140,15 +140,17 @@ TEST(WLOPKernel, Theta)
 
 TEST(WLOPKernel, DensitySkipsSelfAndFarPoints)
 {
-  // Points on the x axis at 0, 0.5, 0.75 and 2; h = 1.
-  const std::vector<double> p = { 0, 0, 0, 0.5, 0, 0, 0.75, 0, 0, 2, 0, 0 };
-  const std::vector<int> all = { 0, 1, 2, 3 };
+  // Points on the x axis at 0, 0.5, 0.7, 0.75 (exactly at the cut-off 3h/4: left out) and 2;
+  // h = 1.
+  const std::vector<double> p = { 0, 0, 0, 0.5, 0, 0, 0.7, 0, 0, 0.75, 0, 0, 2, 0, 0 };
+  const std::vector<int> all = { 0, 1, 2, 3, 4 };
+  EXPECT_DOUBLE_EQ(pcc::WLOPCutoff(1.0), 0.75);
   EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 0, all.data(), all.size(), 1.0),
-    1.0 + std::exp(-4.0) + std::exp(-9.0));
+    1.0 + std::exp(-4.0) + std::exp(-16.0 * 0.49));
   EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 1, all.data(), all.size(), 1.0),
-    1.0 + std::exp(-4.0) + std::exp(-1.0));
-  // The point at 2 has no neighbour within h.
-  EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 3, all.data(), all.size(), 1.0), 1.0);
+    1.0 + std::exp(-4.0) + std::exp(-16.0 * 0.04) + std::exp(-1.0));
+  // The point at 2 has no neighbour within the cut-off.
+  EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 4, all.data(), all.size(), 1.0), 1.0);
 }
 
 TEST(WLOPKernel, OneUpdateByHand)
@@ -241,21 +243,20 @@ TEST(WLOPFilter, NoisySphereBecomesAccurateAndUniform)
             << wlop->GetComputedSupportRadius() << ", Lavg " << wlop->GetComputedAverageSpacing()
             << ", iterations " << wlop->GetNumberOfIterationsRun() << ", last move "
             << wlop->GetFinalMaximumMove() << "\n";
-  // The paper's 1/r attraction weight concentrates on the few input points nearest to a particle
-  // (the weight per unit distance is constant near 0 in 2D), so a particle averages the noise of
-  // only a few dozen points: measured 0.46 x the input's error with mu = 0.45, 0.24 x with
-  // mu = 0.25 (docs/ALGORITHM.md). The brief's 1/3 holds for the smaller mu only.
-  EXPECT_LT(outputError, inputError / 2.0);
+  // Measured 0.235 x the input's error, CV 0.108 (docs/ALGORITHM.md).
+  EXPECT_LT(outputError, inputError / 3.0);
   EXPECT_LT(outputCV, 0.15);
   EXPECT_NEAR(wlop->GetComputedSupportRadius(), 2.0 * wlop->GetComputedAverageSpacing(), 1e-15);
   EXPECT_GT(wlop->GetNumberOfIterationsRun(), 0);
   EXPECT_LE(wlop->GetNumberOfIterationsRun(), 20);
 
-  wlop->SetRepulsionMu(0.25);
+  // Without the final projection the last repulsion leaves the particles off the surface by up
+  // to mu x their height over their neighbours (measured 0.46 x the input's error).
+  wlop->FinalProjectionOff();
   wlop->Update();
-  const double weakRepulsionError = MeanRadialError(wlop->GetOutput());
-  std::cout << "sphere, mu 0.25: mean |r - 1| particles " << weakRepulsionError << "\n";
-  EXPECT_LT(weakRepulsionError, inputError / 3.0);
+  const double unprojectedError = MeanRadialError(wlop->GetOutput());
+  std::cout << "sphere, no final projection: mean |r - 1| particles " << unprojectedError << "\n";
+  EXPECT_GT(unprojectedError, 1.5 * outputError);
 }
 
 TEST(WLOPFilter, DensityGradientPlaneBecomesUniform)
@@ -263,6 +264,7 @@ TEST(WLOPFilter, DensityGradientPlaneBecomesUniform)
   vtkSmartPointer<vtkPolyData> plane = GradientPlane(50000, 3);
   vtkNew<vtkWLOPFilter> wlop;
   wlop->SetInputData(plane);
+  wlop->CompensateDrawDensityOn();
   wlop->Update();
   vtkPolyData* out = wlop->GetOutput();
   ASSERT_EQ(out->GetNumberOfPoints(), 2500);
@@ -277,11 +279,19 @@ TEST(WLOPFilter, DensityGradientPlaneBecomesUniform)
   std::cout << "plane: NN CV interior input " << inputCV << ", particles " << outputCV
             << " (all particles " << outputAllCV << "); h " << h << ", iterations "
             << wlop->GetNumberOfIterationsRun() << "\n";
-  // Measured 0.225 (input 0.586) after the 20 iterations: the particles, drawn with the 10:1
-  // density, must migrate across the square and are not yet uniform; the brief's 0.15 is not
-  // met with the paper's parameters (docs/ALGORITHM.md).
-  EXPECT_LT(outputCV, 0.25);
-  EXPECT_GT(inputCV, 2.0 * outputCV);
+  // Measured 0.109 (input 0.585).
+  EXPECT_LT(outputCV, 0.15);
+  EXPECT_GT(inputCV, 3.0 * outputCV);
+
+  // A uniform draw inherits the 10:1 gradient and WLOP, moving each particle by a fraction of
+  // the spacing per iteration, does not carry the particles across the square in 20 iterations
+  // (measured 0.225).
+  wlop->CompensateDrawDensityOff();
+  wlop->Update();
+  const double uniformDrawCV =
+    pcc::CoefficientOfVariation(NearestDistances(wlop->GetOutput(), interior));
+  std::cout << "plane, uniform draw: NN CV interior particles " << uniformDrawCV << "\n";
+  EXPECT_GT(uniformDrawCV, 1.5 * outputCV);
 }
 
 TEST(WLOPFilter, DeadAndFrozenParticlesKeepTheirCoordinates)
