@@ -15,6 +15,7 @@ set(classes
 set(kernel_sources
   Kernels/DepthRaster.cxx)
 set(kernel_headers
+  Kernels/BucketedPoints.h
   Kernels/DepthRaster.h
   Kernels/MeanShift.h
   Kernels/PointTriangleDistance.h

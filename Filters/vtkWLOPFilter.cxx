@@ -18,6 +18,7 @@
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/Random.h"
 #include "Kernels/Statistics.h"
 #include "Kernels/WLOP.h"
@@ -155,6 +156,74 @@ std::vector<double> Gather(const std::vector<double>& points, const std::vector<
   return gathered;
 }
 
+// The points `xyz` sorted into the buckets of a vtkStaticPointLocator with buckets of about
+// `size` (at most 4 per point), ids sorted within each bucket so the order does not depend on the
+// locator's sort.
+pcc::BucketedPoints Bucket(std::vector<double>& xyz, double size)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+  double bounds[6];
+  set->GetBounds(bounds);
+  double divisions[3];
+  double total = 1.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    divisions[axis] = std::max(1.0, std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / size));
+    total *= divisions[axis];
+  }
+  const double cap = 4.0 * std::max<double>(n, 1000.0);
+  const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
+  int requested[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    requested[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
+  }
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(set);
+  locator->AutomaticOff();
+  locator->SetDivisions(requested);
+  locator->BuildLocator();
+
+  pcc::BucketedPoints grid;
+  locator->GetDivisions(grid.Divisions);
+  const double* origin = locator->GetBounds();
+  const double* spacing = locator->GetSpacing();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    grid.Origin[axis] = origin[2 * axis];
+    grid.InverseSpacing[axis] = spacing[axis] > 0.0 ? 1.0 / spacing[axis] : 0.0;
+  }
+  const vtkIdType buckets =
+    static_cast<vtkIdType>(grid.Divisions[0]) * grid.Divisions[1] * grid.Divisions[2];
+  grid.Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
+  for (vtkIdType b = 0; b < buckets; ++b)
+  {
+    grid.Offsets[b + 1] = grid.Offsets[b] + locator->GetNumberOfPointsInBucket(b);
+  }
+  grid.Ids.resize(static_cast<std::size_t>(n));
+  grid.Coordinates.resize(3 * static_cast<std::size_t>(n));
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPTools::For(0, buckets,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = localIds.Local();
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        locator->GetBucketIds(b, ids);
+        vtkIdType* first = ids->GetPointer(0);
+        std::sort(first, first + ids->GetNumberOfIds());
+        for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
+        {
+          const std::int64_t s = grid.Offsets[b] + m;
+          grid.Ids[s] = first[m];
+          std::copy_n(&xyz[3 * first[m]], 3, &grid.Coordinates[3 * s]);
+        }
+      }
+    });
+  return grid;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -207,11 +276,6 @@ int vtkWLOPFilter::RequestData(
     return 1;
   }
   std::vector<double> points = Coordinates(input->GetPoints());
-  vtkSmartPointer<vtkPolyData> pointSet = WrapCoordinates(points);
-  vtkNew<vtkStaticPointLocator> pointLocator;
-  pointLocator->SetDataSet(pointSet);
-  pointLocator->BuildLocator();
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
 
   // --- The initial particles: port 1, or drawn from the input.
   std::vector<double> particles;
@@ -263,15 +327,18 @@ int vtkWLOPFilter::RequestData(
       std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
       if (radius > 0.0)
       {
+        const pcc::BucketedPoints grid = Bucket(points, 0.5 * radius);
+        const double r2 = radius * radius;
         vtkSMPTools::For(0, numberOfPoints,
           [&](vtkIdType begin, vtkIdType end)
           {
-            vtkIdList* neighbours = localIds.Local();
-            for (vtkIdType j = begin; j < end; ++j)
+            for (vtkIdType s = begin; s < end; ++s)
             {
-              pointLocator->FindPointsWithinRadius(radius, &points[3 * j], neighbours);
-              crowding[j] =
-                static_cast<double>(std::max<vtkIdType>(neighbours->GetNumberOfIds(), 1));
+              const double* p = &grid.Coordinates[3 * s];
+              int near = 0;
+              grid.Near(p, radius)(
+                [&](std::int64_t, const double* q) { near += pcc::detail::Distance2(p, q) < r2; });
+              crowding[grid.Ids[s]] = near; // at least the point itself
             }
           });
       }
@@ -313,7 +380,8 @@ int vtkWLOPFilter::RequestData(
   this->ComputedSupportRadius = h;
   const double cutoff = pcc::WLOPCutoff(h);
 
-  // --- The input density v_j, once.
+  // --- The input density v_j, once, in the bucket order of the input points.
+  const pcc::BucketedPoints inputGrid = Bucket(points, 0.25 * cutoff);
   std::vector<double> inputDensity;
   if (this->UseInputDensity)
   {
@@ -321,8 +389,7 @@ int vtkWLOPFilter::RequestData(
     vtkSMPTools::For(0, numberOfPoints,
       [&](vtkIdType begin, vtkIdType end)
       {
-        vtkIdList* ids = localIds.Local();
-        for (vtkIdType j = begin; j < end; ++j)
+        for (vtkIdType s = begin; s < end; ++s)
         {
           if (vtkPointCloudUtilities::IsDesignatedThread())
           {
@@ -332,9 +399,8 @@ int vtkWLOPFilter::RequestData(
           {
             return;
           }
-          pointLocator->FindPointsWithinRadius(cutoff, &points[3 * j], ids);
-          inputDensity[j] = pcc::WLOPDensity(points.data(), j, ids->GetPointer(0),
-            static_cast<std::size_t>(ids->GetNumberOfIds()), h);
+          const double* p = &inputGrid.Coordinates[3 * s];
+          inputDensity[s] = pcc::WLOPDensity(p, s, inputGrid.Near(p, cutoff), h);
         }
       });
     if (this->CheckAbort())
@@ -348,24 +414,21 @@ int vtkWLOPFilter::RequestData(
   // weight `mu` moves the particles to `next`, swaps, and returns the largest move.
   std::vector<double> next(particles.size());
   std::vector<double> particleDensity(static_cast<std::size_t>(numberOfParticles));
-  vtkSMPThreadLocalObject<vtkIdList> localPointIds;
+  std::vector<std::int64_t> rank(static_cast<std::size_t>(numberOfParticles));
   const auto step = [&](double mu)
   {
-    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
-    vtkNew<vtkStaticPointLocator> locator;
+    pcc::BucketedPoints particleGrid;
     if (mu > 0.0)
     {
-      locator->SetDataSet(set);
-      locator->BuildLocator();
+      particleGrid = Bucket(particles, 0.25 * cutoff);
       vtkSMPTools::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
         {
-          vtkIdList* ids = localIds.Local();
-          for (vtkIdType q = begin; q < end; ++q)
+          for (vtkIdType s = begin; s < end; ++s)
           {
-            locator->FindPointsWithinRadius(cutoff, &particles[3 * q], ids);
-            particleDensity[q] = pcc::WLOPDensity(particles.data(), q, ids->GetPointer(0),
-              static_cast<std::size_t>(ids->GetNumberOfIds()), h);
+            const double* x = &particleGrid.Coordinates[3 * s];
+            particleDensity[s] = pcc::WLOPDensity(x, s, particleGrid.Near(x, cutoff), h);
+            rank[particleGrid.Ids[s]] = s;
           }
         });
     }
@@ -374,8 +437,6 @@ int vtkWLOPFilter::RequestData(
     vtkSMPTools::For(0, numberOfParticles,
       [&](vtkIdType begin, vtkIdType end)
       {
-        vtkIdList* particleIds = localIds.Local();
-        vtkIdList* pointIds = localPointIds.Local();
         double& maximumMove = localMaximumMove.Local();
         for (vtkIdType i = begin; i < end; ++i)
         {
@@ -386,19 +447,8 @@ int vtkWLOPFilter::RequestData(
             std::copy_n(x, 3, y);
             continue;
           }
-          pointLocator->FindPointsWithinRadius(cutoff, x, pointIds);
-          if (mu > 0.0)
-          {
-            locator->FindPointsWithinRadius(cutoff, x, particleIds);
-          }
-          else
-          {
-            particleIds->Reset();
-          }
-          pcc::WLOPUpdate(x, i, points.data(), v, pointIds->GetPointer(0),
-            static_cast<std::size_t>(pointIds->GetNumberOfIds()), particles.data(),
-            particleDensity.data(), particleIds->GetPointer(0),
-            static_cast<std::size_t>(particleIds->GetNumberOfIds()), h, mu, y);
+          pcc::WLOPUpdate(x, mu > 0.0 ? rank[i] : -1, inputGrid.Near(x, cutoff), v,
+            particleGrid.Near(x, cutoff), particleDensity.data(), h, mu, y);
           maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(x, y)));
         }
       });

@@ -94,6 +94,9 @@ const char* const WlopUsage = R"(usage: consolidate wlop IN -o OUT [options]
   --radius H         support radius in world units (default: 2 x the mean particle spacing)
   --iterations N     maximum number of iterations (default 20)
   --seed S           random seed of the initial particles (default 1)
+  --even-start       draw the particles inversely to the input density (clean scans of uneven
+                     density; outliers are sparse too and would be drawn more often)
+  --no-projection    skip the final attraction-only step (keeps the last repulsion's offsets)
 )";
 
 const char* const DemoUsage = R"(usage: consolidate demo [options]
@@ -421,6 +424,8 @@ int Wlop(const Arguments& args)
   wlop->SetSupportRadius(args.Double("radius", 0.0, 0.0, 1e300));
   wlop->SetNumberOfIterations(static_cast<int>(args.Integer("iterations", 20, 1, 10000)));
   wlop->SetRandomSeed(static_cast<int>(args.Integer("seed", 1, 0, 2147483647)));
+  wlop->SetCompensateDrawDensity(args.Flag("even-start"));
+  wlop->SetFinalProjection(!args.Flag("no-projection"));
   Progress::Attach(wlop, "wlop");
   const Stopwatch clock;
   Run(wlop, "wlop");
@@ -541,8 +546,8 @@ int main(int argc, char** argv)
     { "outliers",
       { Outliers, { "output", "k", "shifts", "threshold", "outliers-out" }, {}, OutliersUsage } },
     { "wlop",
-      { Wlop, { "output", "fraction", "particles", "mu", "radius", "iterations", "seed" }, {},
-        WlopUsage } },
+      { Wlop, { "output", "fraction", "particles", "mu", "radius", "iterations", "seed" },
+        { "even-start", "no-projection" }, WlopUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };
   MessageCapture::Install();

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace pcc
 {
@@ -59,173 +60,169 @@ inline double Distance2(const double* a, const double* b)
 } // namespace detail
 
 /**
- * Density 1 + sum theta(|c_self - c_l|) over the entries l of `neighbors` (count ids into the xyz
- * triples `coordinates`) other than `self` and closer than WLOPCutoff(h) to c_self. Serves both v_j
- * (over the input points) and w_q (over the particles).
+ * Candidate neighbours as `count` ids into the xyz triples `coordinates`. Every kernel below takes
+ * its candidates as a callable `candidates(f)` that calls f(index, xyz pointer) once per
+ * candidate, in a fixed order; this one is the plain list (a filter may pass a faster walk over
+ * its locator's buckets instead). Candidates may include far points: the kernels test the
+ * cut-off themselves.
  */
 template<typename Index>
-double WLOPDensity(
-  const double* coordinates, Index self, const Index* neighbors, std::size_t count, double h)
+struct IdNeighbors
 {
-  const double* c = coordinates + 3 * self;
-  const double h2 = h * h;
-  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
-  double density = 1.0;
-  for (std::size_t n = 0; n < count; ++n)
+  const double* Coordinates;
+  const Index* Ids;
+  std::size_t Count;
+
+  template<typename F>
+  void operator()(F&& f) const
   {
-    const Index l = neighbors[n];
-    if (l == self)
+    for (std::size_t n = 0; n < this->Count; ++n)
     {
-      continue;
-    }
-    const double r2 = detail::Distance2(c, coordinates + 3 * l);
-    if (r2 < cutoff2)
-    {
-      density += std::exp(-16.0 * r2 / h2);
+      f(static_cast<std::int64_t>(this->Ids[n]), this->Coordinates + 3 * this->Ids[n]);
     }
   }
+};
+
+template<typename Index>
+IdNeighbors<Index> Neighbors(const double* coordinates, const Index* ids, std::size_t count)
+{
+  return { coordinates, ids, count };
+}
+
+/**
+ * Density 1 + sum theta(|c - c_l|) over the candidates l other than `self` closer than
+ * WLOPCutoff(h) to c. Serves both v_j (over the input points) and w_q (over the particles).
+ */
+template<typename Candidates>
+double WLOPDensity(const double* c, std::int64_t self, const Candidates& candidates, double h)
+{
+  const double scale = -16.0 / (h * h);
+  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
+  double density = 1.0;
+  candidates(
+    [&](std::int64_t l, const double* p)
+    {
+      const double r2 = detail::Distance2(c, p);
+      if (r2 < cutoff2 && l != self)
+      {
+        density += std::exp(scale * r2);
+      }
+    });
   return density;
 }
 
 /**
- * One WLOP update of the particle at `x` (whose own index among the particles is `self`; it is
- * skipped in the repulsion sum).
- *
- * - points / pointDensity / pointIds / pointCount: the input points (xyz triples), their densities
- *   v_j (nullptr: every v_j = 1, i.e. LOP's attraction) and the ids of the candidates near x.
- * - particles / particleDensity / particleIds / particleCount: the particles at the current step,
- *   their densities w_q and the ids of the candidates near x.
- * - h: support radius; mu: repulsion weight, in [0, 0.5).
- *
- * Candidates at WLOPCutoff(h) or farther are ignored; mu = 0 gives the attraction alone (the
- * projection onto the input). Writes the new position to `result` and returns true; returns
- * false, with `result` = x, when no input point is within the cut-off (the attraction, and so the
- * update, is undefined there: the particle stays).
+ * The attraction term of the update of the particle at `x`: the average of the candidate input
+ * points p_j closer than WLOPCutoff(h), weighted by theta / (v_j r) with r clamped below at
+ * WLOPMinimumDistanceFraction x h; `density` holds v_j by candidate index (nullptr: every
+ * v_j = 1, i.e. LOP's attraction). Writes it to `result` and returns true; returns false, with
+ * `result` = x, when no input point is within the cut-off (the attraction, and so the update, is
+ * undefined there: the particle stays).
  */
-template<typename Index>
-bool WLOPUpdate(const double x[3], Index self, const double* points, const double* pointDensity,
-  const Index* pointIds, std::size_t pointCount, const double* particles,
-  const double* particleDensity, const Index* particleIds, std::size_t particleCount, double h,
-  double mu, double result[3])
+template<typename Candidates>
+bool WLOPAttraction(const double x[3], const Candidates& candidates, const double* density,
+  double h, double result[3])
 {
-  const double h2 = h * h;
+  const double scale = -16.0 / (h * h);
   const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   const double rMin = WLOPMinimumDistanceFraction * h;
-
-  double attraction[3] = { 0.0, 0.0, 0.0 };
-  double attractionWeight = 0.0;
-  for (std::size_t n = 0; n < pointCount; ++n)
-  {
-    const Index j = pointIds[n];
-    const double* p = points + 3 * j;
-    const double r2 = detail::Distance2(x, p);
-    if (r2 >= cutoff2)
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  double weightSum = 0.0;
+  candidates(
+    [&](std::int64_t j, const double* p)
     {
-      continue;
-    }
-    const double r = std::max(std::sqrt(r2), rMin);
-    const double v = pointDensity ? pointDensity[j] : 1.0;
-    const double weight = std::exp(-16.0 * r2 / h2) / (v * r);
-    attraction[0] += weight * p[0];
-    attraction[1] += weight * p[1];
-    attraction[2] += weight * p[2];
-    attractionWeight += weight;
-  }
-  if (attractionWeight == 0.0)
-  {
-    result[0] = x[0];
-    result[1] = x[1];
-    result[2] = x[2];
-    return false;
-  }
-
-  double repulsion[3] = { 0.0, 0.0, 0.0 };
-  double repulsionWeight = 0.0;
-  for (std::size_t n = 0; n < particleCount; ++n)
-  {
-    const Index q = particleIds[n];
-    if (q == self)
-    {
-      continue;
-    }
-    const double* xq = particles + 3 * q;
-    const double r2 = detail::Distance2(x, xq);
-    if (r2 >= cutoff2)
-    {
-      continue;
-    }
-    const double r = std::sqrt(r2);
-    if (r < rMin)
-    {
-      continue;
-    }
-    const double weight = particleDensity[q] * std::exp(-16.0 * r2 / h2) / r;
-    repulsion[0] += weight * (x[0] - xq[0]);
-    repulsion[1] += weight * (x[1] - xq[1]);
-    repulsion[2] += weight * (x[2] - xq[2]);
-    repulsionWeight += weight;
-  }
-
+      const double r2 = detail::Distance2(x, p);
+      if (r2 >= cutoff2)
+      {
+        return;
+      }
+      const double r = std::max(std::sqrt(r2), rMin);
+      const double v = density ? density[j] : 1.0;
+      const double weight = std::exp(scale * r2) / (v * r);
+      sum[0] += weight * p[0];
+      sum[1] += weight * p[1];
+      sum[2] += weight * p[2];
+      weightSum += weight;
+    });
   for (int c = 0; c < 3; ++c)
   {
-    result[c] = attraction[c] / attractionWeight;
-    if (repulsionWeight > 0.0)
-    {
-      result[c] += mu * repulsion[c] / repulsionWeight;
-    }
+    result[c] = weightSum > 0.0 ? sum[c] / weightSum : x[c];
   }
-  return true;
+  return weightSum > 0.0;
 }
 
 /**
- * The repulsion term of WLOPUpdate alone, as a displacement of the particle at `x` (index `self`,
- * skipped):
+ * The repulsion term of the update of the particle at `x` (candidate index `self`, skipped), as a
+ * displacement:
  *   l = mu [sum_{q != self} w_q theta_iq (x - x_q) / r_iq] / [sum_{q != self} w_q theta_iq / r_iq]
- * over the candidates closer than WLOPCutoff(h), coincident ones skipped, exactly as in
- * WLOPUpdate (the same sums in the same order: the result equals WLOPUpdate's second term bit for
- * bit). The paper's repulsion operator (Section IV-C, eq. (1); Kernels/Repulsion.h) moves a
- * particle by the tangential part of l. Writes l to `result` and returns true; returns false,
- * with l = 0, when no other particle is within the cut-off.
+ * over the candidates closer than WLOPCutoff(h), coincident ones (closer than
+ * WLOPMinimumDistanceFraction x h) skipped; `density` holds w_q by candidate index. The paper's
+ * repulsion operator (Section IV-C, eq. (1); Kernels/Repulsion.h) moves a particle by the
+ * tangential part of l. Writes l to `result` and returns true; returns false, with l = 0, when no
+ * other particle is within the cut-off.
  */
-template<typename Index>
-bool WLOPRepulsion(const double x[3], Index self, const double* particles,
-  const double* particleDensity, const Index* particleIds, std::size_t particleCount, double h,
-  double mu, double result[3])
+template<typename Candidates>
+bool WLOPRepulsion(const double x[3], std::int64_t self, const Candidates& candidates,
+  const double* density, double h, double mu, double result[3])
 {
-  const double h2 = h * h;
+  const double scale = -16.0 / (h * h);
   const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   const double rMin = WLOPMinimumDistanceFraction * h;
-  double repulsion[3] = { 0.0, 0.0, 0.0 };
-  double repulsionWeight = 0.0;
-  for (std::size_t n = 0; n < particleCount; ++n)
-  {
-    const Index q = particleIds[n];
-    if (q == self)
+  double sum[3] = { 0.0, 0.0, 0.0 };
+  double weightSum = 0.0;
+  candidates(
+    [&](std::int64_t q, const double* xq)
     {
-      continue;
-    }
-    const double* xq = particles + 3 * q;
-    const double r2 = detail::Distance2(x, xq);
-    if (r2 >= cutoff2)
-    {
-      continue;
-    }
-    const double r = std::sqrt(r2);
-    if (r < rMin)
-    {
-      continue;
-    }
-    const double weight = particleDensity[q] * std::exp(-16.0 * r2 / h2) / r;
-    repulsion[0] += weight * (x[0] - xq[0]);
-    repulsion[1] += weight * (x[1] - xq[1]);
-    repulsion[2] += weight * (x[2] - xq[2]);
-    repulsionWeight += weight;
-  }
+      const double r2 = detail::Distance2(x, xq);
+      if (r2 >= cutoff2 || q == self)
+      {
+        return;
+      }
+      const double r = std::sqrt(r2);
+      if (r < rMin)
+      {
+        return;
+      }
+      const double weight = density[q] * std::exp(scale * r2) / r;
+      sum[0] += weight * (x[0] - xq[0]);
+      sum[1] += weight * (x[1] - xq[1]);
+      sum[2] += weight * (x[2] - xq[2]);
+      weightSum += weight;
+    });
   for (int c = 0; c < 3; ++c)
   {
-    result[c] = repulsionWeight > 0.0 ? mu * repulsion[c] / repulsionWeight : 0.0;
+    result[c] = weightSum > 0.0 ? mu * sum[c] / weightSum : 0.0;
   }
-  return repulsionWeight > 0.0;
+  return weightSum > 0.0;
+}
+
+/**
+ * One WLOP update of the particle at `x` (candidate index `self` among the particles): the
+ * attraction over the candidate input points `points` with densities v_j (see WLOPAttraction),
+ * plus the repulsion over the candidate particles `particles` with densities w_q and weight mu
+ * in [0, 0.5) (see WLOPRepulsion; mu = 0 gives the attraction alone, the projection onto the
+ * input). Writes the new position to `result`; returns false, with `result` = x, when no input
+ * point is within the cut-off.
+ */
+template<typename Points, typename Particles>
+bool WLOPUpdate(const double x[3], std::int64_t self, const Points& points,
+  const double* pointDensity, const Particles& particles, const double* particleDensity, double h,
+  double mu, double result[3])
+{
+  if (!WLOPAttraction(x, points, pointDensity, h, result))
+  {
+    return false;
+  }
+  if (mu > 0.0)
+  {
+    double repulsion[3];
+    WLOPRepulsion(x, self, particles, particleDensity, h, mu, repulsion);
+    for (int c = 0; c < 3; ++c)
+    {
+      result[c] += repulsion[c];
+    }
+  }
+  return true;
 }
 
 } // namespace pcc

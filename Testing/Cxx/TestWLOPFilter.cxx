@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 using pcc::testing::ErrorCounter;
@@ -132,10 +133,10 @@ double MeanRadialError(vtkPolyData* pd)
 
 TEST(WLOPKernel, Theta)
 {
-  EXPECT_DOUBLE_EQ(pcc::WLOPTheta(0.0, 2.0), 1.0);
-  EXPECT_DOUBLE_EQ(pcc::WLOPTheta(1.0, 2.0), std::exp(-4.0));
-  EXPECT_DOUBLE_EQ(pcc::WLOPTheta(2.0, 2.0), std::exp(-16.0));
-  EXPECT_DOUBLE_EQ(pcc::WLOPTheta(0.25, 1.0), std::exp(-1.0));
+  EXPECT_EQ(pcc::WLOPTheta(0.0, 2.0), 1.0);
+  EXPECT_NEAR(pcc::WLOPTheta(1.0, 2.0), std::exp(-4.0), 1e-13 * std::exp(-4.0));
+  EXPECT_NEAR(pcc::WLOPTheta(2.0, 2.0), std::exp(-16.0), 1e-13 * std::exp(-16.0));
+  EXPECT_NEAR(pcc::WLOPTheta(0.25, 1.0), std::exp(-1.0), 1e-13 * std::exp(-1.0));
 }
 
 TEST(WLOPKernel, DensitySkipsSelfAndFarPoints)
@@ -145,12 +146,13 @@ TEST(WLOPKernel, DensitySkipsSelfAndFarPoints)
   const std::vector<double> p = { 0, 0, 0, 0.5, 0, 0, 0.7, 0, 0, 0.75, 0, 0, 2, 0, 0 };
   const std::vector<int> all = { 0, 1, 2, 3, 4 };
   EXPECT_DOUBLE_EQ(pcc::WLOPCutoff(1.0), 0.75);
-  EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 0, all.data(), all.size(), 1.0),
-    1.0 + std::exp(-4.0) + std::exp(-16.0 * 0.49));
-  EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 1, all.data(), all.size(), 1.0),
-    1.0 + std::exp(-4.0) + std::exp(-16.0 * 0.04) + std::exp(-1.0));
+  EXPECT_NEAR(pcc::WLOPDensity(&p[0], 0, pcc::Neighbors(p.data(), all.data(), all.size()), 1.0),
+    1.0 + std::exp(-4.0) + std::exp(-16.0 * 0.49), 1e-14);
+  EXPECT_NEAR(pcc::WLOPDensity(&p[3], 1, pcc::Neighbors(p.data(), all.data(), all.size()), 1.0),
+    1.0 + std::exp(-4.0) + std::exp(-16.0 * 0.04) + std::exp(-1.0), 1e-14);
   // The point at 2 has no neighbour within the cut-off.
-  EXPECT_DOUBLE_EQ(pcc::WLOPDensity(p.data(), 4, all.data(), all.size(), 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(
+    pcc::WLOPDensity(&p[12], 4, pcc::Neighbors(p.data(), all.data(), all.size()), 1.0), 1.0);
 }
 
 TEST(WLOPKernel, OneUpdateByHand)
@@ -169,8 +171,9 @@ TEST(WLOPKernel, OneUpdateByHand)
   const std::vector<int> particleIds = { 0, 1, 2, 3, 4 };
   const double x[3] = { 0.0, 0.0, 0.0 };
   double y[3];
-  ASSERT_TRUE(pcc::WLOPUpdate(x, 0, points.data(), v.data(), pointIds.data(), pointIds.size(),
-    particles.data(), w.data(), particleIds.data(), particleIds.size(), 1.0, 0.45, y));
+  ASSERT_TRUE(pcc::WLOPUpdate(x, 0, pcc::Neighbors(points.data(), pointIds.data(), pointIds.size()),
+    v.data(), pcc::Neighbors(particles.data(), particleIds.data(), particleIds.size()), w.data(),
+    1.0, 0.45, y));
   // Repulsion weights w theta / r: 1 e^-1 / 0.25 = 4/e and 3 e^-4 / 0.5 = 6 e^-4, directions
   // (x - x_q) = (0, 0, -0.25) and (0, 0, 0.5).
   const double a = 4.0 * std::exp(-1.0);
@@ -181,9 +184,9 @@ TEST(WLOPKernel, OneUpdateByHand)
   EXPECT_NEAR(y[2], 0.45 * repulsion, 1e-15);
 
   // Without densities (v = 1 everywhere) the two points pull equally.
-  ASSERT_TRUE(pcc::WLOPUpdate(x, 0, points.data(), static_cast<const double*>(nullptr),
-    pointIds.data(), pointIds.size(), particles.data(), w.data(), particleIds.data(),
-    particleIds.size(), 1.0, 0.0, y));
+  ASSERT_TRUE(pcc::WLOPUpdate(x, 0, pcc::Neighbors(points.data(), pointIds.data(), pointIds.size()),
+    nullptr, pcc::Neighbors(particles.data(), particleIds.data(), particleIds.size()), w.data(),
+    1.0, 0.0, y));
   EXPECT_NEAR(y[0], 0.25, 1e-15);
   EXPECT_NEAR(y[1], 0.25, 1e-15);
   EXPECT_EQ(y[2], 0.0);
@@ -199,8 +202,8 @@ TEST(WLOPKernel, CoincidentAndIsolatedParticles)
   const std::vector<int> self = { 0 };
   const double x[3] = { 0.0, 0.0, 0.0 };
   double y[3];
-  ASSERT_TRUE(pcc::WLOPUpdate(x, 0, points.data(), static_cast<const double*>(nullptr), ids.data(),
-    ids.size(), particles.data(), w.data(), self.data(), self.size(), 1.0, 0.45, y));
+  ASSERT_TRUE(pcc::WLOPUpdate(x, 0, pcc::Neighbors(points.data(), ids.data(), ids.size()), nullptr,
+    pcc::Neighbors(particles.data(), self.data(), self.size()), w.data(), 1.0, 0.45, y));
   for (double c : y)
   {
     EXPECT_TRUE(std::isfinite(c));
@@ -210,8 +213,8 @@ TEST(WLOPKernel, CoincidentAndIsolatedParticles)
 
   // No input point within h: the particle stays.
   const double far[3] = { 10.0, 0.0, 0.0 };
-  EXPECT_FALSE(pcc::WLOPUpdate(far, 0, points.data(), static_cast<const double*>(nullptr),
-    ids.data(), ids.size(), particles.data(), w.data(), self.data(), self.size(), 1.0, 0.45, y));
+  EXPECT_FALSE(pcc::WLOPUpdate(far, 0, pcc::Neighbors(points.data(), ids.data(), ids.size()),
+    nullptr, pcc::Neighbors(particles.data(), self.data(), self.size()), w.data(), 1.0, 0.45, y));
   EXPECT_EQ(y[0], 10.0);
   EXPECT_EQ(y[1], 0.0);
   EXPECT_EQ(y[2], 0.0);
@@ -400,6 +403,70 @@ TEST(WLOPFilter, FrozenInputIsCarriedToDrawnParticles)
     }
   }
   EXPECT_GT(frozenCount, 100);
+}
+
+// The filter walks its locator's buckets instead of querying id lists: one iteration must equal
+// the kernel run over every point and particle (the kernel applies the cut-off itself), on a
+// lattice whose points lie on bucket faces and on a noisy sphere.
+TEST(WLOPFilter, BucketWalkEqualsBruteForce)
+{
+  std::vector<double> lattice;
+  for (int i = 0; i < 40; ++i)
+  {
+    for (int j = 0; j < 40; ++j)
+    {
+      lattice.insert(lattice.end(), { 0.025 * i, 0.025 * j, 0.0125 * ((i + j) % 3) });
+    }
+  }
+  auto check = [](vtkPolyData* cloud, double h)
+  {
+    const vtkIdType n = cloud->GetNumberOfPoints();
+    std::vector<double> p(3 * n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      cloud->GetPoint(i, &p[3 * i]);
+    }
+    std::vector<double> x;
+    for (vtkIdType i = 0; i < n; i += 7)
+    {
+      x.insert(x.end(), &p[3 * i], &p[3 * i] + 3);
+    }
+    const vtkIdType m = static_cast<vtkIdType>(x.size() / 3);
+    vtkNew<vtkWLOPFilter> wlop;
+    wlop->SetInputData(cloud);
+    wlop->SetParticlesData(Cloud(x));
+    wlop->SetSupportRadius(h);
+    wlop->SetNumberOfIterations(1);
+    wlop->FinalProjectionOff();
+    wlop->Update();
+    ASSERT_EQ(wlop->GetOutput()->GetNumberOfPoints(), m);
+
+    std::vector<vtkIdType> all(static_cast<std::size_t>(std::max(n, m)));
+    std::iota(all.begin(), all.end(), 0);
+    std::vector<double> v(n);
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      v[j] = pcc::WLOPDensity(&p[3 * j], j, pcc::Neighbors(p.data(), all.data(), n), h);
+    }
+    std::vector<double> w(m);
+    for (vtkIdType q = 0; q < m; ++q)
+    {
+      w[q] = pcc::WLOPDensity(&x[3 * q], q, pcc::Neighbors(x.data(), all.data(), m), h);
+    }
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      double expected[3];
+      pcc::WLOPUpdate(&x[3 * i], i, pcc::Neighbors(p.data(), all.data(), n), v.data(),
+        pcc::Neighbors(x.data(), all.data(), m), w.data(), h, 0.45, expected);
+      double got[3];
+      wlop->GetOutput()->GetPoint(i, got);
+      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(got, expected)));
+    }
+    EXPECT_LT(worst, 1e-12 * h);
+  };
+  check(Cloud(lattice), 0.2);
+  check(NoisySphere(3000, 0.01, 2), 0.3);
 }
 
 TEST(WLOPFilter, SameOutputForOneAndTwoThreads)

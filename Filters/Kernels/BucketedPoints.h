@@ -1,0 +1,116 @@
+// Points sorted by the buckets of a uniform grid, so that the candidates of a radius query are a
+// few runs of contiguous coordinates. Header-only, no VTK: a filter fills it from the buckets of
+// its vtkStaticPointLocator (the binning is VTK's), and the WLOP kernels walk it instead of an id
+// list. Why: on the 200k-point scans a radius query of WLOP returns about a thousand points, and
+// copying their ids into a list and then reading scattered coordinates costs more than the
+// kernel's arithmetic; here the buckets of one grid row are consecutive and so are their points.
+//
+// Bucket b = i + j Divisions[0] + k Divisions[0] Divisions[1] holds the sorted points
+// [Offsets[b], Offsets[b + 1]); a coordinate falls in bucket index
+// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, the locator's own rule, so
+// a point within r of x lies in a bucket between those of x - r and x + r on every axis (the box
+// is widened by a millionth of a bucket so that a different rounding of the same rule in the
+// locator cannot drop a point that lies exactly on a bucket face).
+#ifndef pcc_BucketedPoints_h
+#define pcc_BucketedPoints_h
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace pcc
+{
+
+struct BucketedPoints
+{
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double InverseSpacing[3] = { 1.0, 1.0, 1.0 };
+  int Divisions[3] = { 1, 1, 1 };
+  std::vector<std::int64_t> Offsets{ 0,
+    0 };                           ///< one entry per bucket, plus one (default: one empty)
+  std::vector<double> Coordinates; ///< xyz of the points in bucket order
+  std::vector<std::int64_t> Ids;   ///< the input id of each sorted point
+
+  /// The candidates of a query of `radius` around x, as a callable for the WLOP kernels: it calls
+  /// f(sorted index, xyz pointer) for every point of the buckets that the ball may touch. Rows of
+  /// buckets along the first axis are walked as one run each, trimmed to the chord of the ball
+  /// at the row's nearest distance (about 1.5 candidates per point inside the ball with buckets
+  /// of a quarter of the radius, instead of 2 for the whole box).
+  struct Candidates
+  {
+    const BucketedPoints* Grid;
+    double Center[3];
+    double Radius;
+
+    template<typename F>
+    void operator()(F&& f) const
+    {
+      const BucketedPoints& g = *this->Grid;
+      const std::int64_t row = g.Divisions[0];
+      const std::int64_t slab = row * g.Divisions[1];
+      const double r2 = this->Radius * this->Radius;
+      const int lowK = g.Index(this->Center[2] - this->Radius, 2, -1);
+      const int highK = g.Index(this->Center[2] + this->Radius, 2, 1);
+      const int lowJ = g.Index(this->Center[1] - this->Radius, 1, -1);
+      const int highJ = g.Index(this->Center[1] + this->Radius, 1, 1);
+      for (int k = lowK; k <= highK; ++k)
+      {
+        const double dz = g.Gap(this->Center[2], k, 2);
+        for (int j = lowJ; j <= highJ; ++j)
+        {
+          const double dy = g.Gap(this->Center[1], j, 1);
+          const double rest = r2 - dy * dy - dz * dz;
+          if (rest < 0.0)
+          {
+            continue;
+          }
+          const double chord = std::sqrt(rest);
+          const std::int64_t base = j * row + k * slab;
+          const std::int64_t begin = g.Offsets[base + g.Index(this->Center[0] - chord, 0, -1)];
+          const std::int64_t end = g.Offsets[base + g.Index(this->Center[0] + chord, 0, 1) + 1];
+          for (std::int64_t s = begin; s < end; ++s)
+          {
+            f(s, g.Coordinates.data() + 3 * s);
+          }
+        }
+      }
+    }
+  };
+
+  Candidates Near(const double x[3], double radius) const
+  {
+    return { this, { x[0], x[1], x[2] }, radius };
+  }
+
+  /// The bucket index of coordinate x on `axis`, after moving x by a millionth of a bucket in
+  /// the direction `side` (-1 or 1; see the file comment).
+  int Index(double x, int axis, int side) const
+  {
+    const double margin =
+      this->InverseSpacing[axis] > 0.0 ? 1e-6 / this->InverseSpacing[axis] : 0.0;
+    const double t = (x + side * margin - this->Origin[axis]) * this->InverseSpacing[axis];
+    // Compared as doubles first: a far coordinate must not overflow the int conversion.
+    if (!(t > 0.0))
+    {
+      return 0;
+    }
+    return t >= this->Divisions[axis] ? this->Divisions[axis] - 1 : static_cast<int>(t);
+  }
+
+  /// Distance from coordinate x to bucket slab `i` on `axis` (0 inside it), less the margin.
+  double Gap(double x, int i, int axis) const
+  {
+    if (!(this->InverseSpacing[axis] > 0.0))
+    {
+      return 0.0;
+    }
+    const double size = 1.0 / this->InverseSpacing[axis];
+    const double low = this->Origin[axis] + i * size;
+    const double gap = std::max({ low - x, x - (low + size), 0.0 });
+    return std::max(gap - 1e-6 * size, 0.0);
+  }
+};
+
+} // namespace pcc
+
+#endif
