@@ -1,5 +1,6 @@
 # The VTK module PointCloudConsolidation: filter classes (vtk*.h/.cxx) plus the VTK-free kernels.
 set(classes
+  vtkAPSSRepulsion
   vtkConsolidationSelection
   vtkMeanShiftOutlierRemoval
   vtkPointCloudQuality
@@ -15,11 +16,13 @@ set(classes
 set(kernel_sources
   Kernels/DepthRaster.cxx)
 set(kernel_headers
+  Kernels/APSS.h
   Kernels/BucketedPoints.h
   Kernels/DepthRaster.h
   Kernels/MeanShift.h
   Kernels/PointTriangleDistance.h
   Kernels/Random.h
+  Kernels/Repulsion.h
   Kernels/Statistics.h
   Kernels/WLOP.h)
 

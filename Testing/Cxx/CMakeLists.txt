@@ -7,6 +7,8 @@ add_library(pcc_test_main STATIC TestMain.cxx)
 target_link_libraries(pcc_test_main PUBLIC PointCloudConsolidation GTest::gtest Eigen3::Eigen)
 
 set(pcc_tests
+  TestAPSS
+  TestAPSSRepulsion
   TestConsolidationSelection
   TestDepthRaster
   TestMeanShiftOutlierRemoval

@@ -1,0 +1,192 @@
+// The repulsion operator of the paper's Section IV-C: a particle moves tangentially along the
+// algebraic sphere fitted at it (Kernels/APSS.h), pushed by the repulsion term of WLOP
+// (Kernels/WLOP.h), and is projected back onto the APSS. Particles on the border of a hole have
+// neighbours on one side only, so they are pushed into the hole along the extrapolated surface.
+// Header-only, no VTK.
+//
+// One step for particle x_i with unit normal n_i (eqs. (1)-(6)):
+// - l = WLOP's repulsion term (WLOPRepulsion, with mu); l' = l - (l . n_i) n_i.
+// - Fit the APSS at x_i. Sphere (centre c, radius R): rotate x_i about the axis through c with
+//   direction r = (x_i - c) x l' / |(x_i - c) x l'| by the angle of eq. (5),
+//     varpi = min{ |l'| / (k |x_i - c|), Lavg / (k |x_i - c|), pi/4 },
+//   k = 2 pi as printed (RepulsionAngleMode::AsPrinted) or k = 1 (ArcLength: the particle travels
+//   an arc as long as |l'|, capped at Lavg). The rotation is Rodrigues' formula
+//     v' = v cos(varpi) + (r x v) sin(varpi) + r (r . v)(1 - cos(varpi)),  v = x_i - c.
+//   Plane: move by min{|l'|, Lavg} / k along l' (the limit of the rotation as R grows).
+// - Then NumberOfProjections times: refit the APSS at the moved point and project onto it (eq. (6);
+//   the plane case projects onto the plane).
+// - The new normal is the gradient of the last fit at the final point, turned to agree with n_i.
+//
+// A particle does not move when no other particle repels it, when l' = 0, or when a fit on the
+// way is degenerate or the rotation axis undefined (l' along x_i - c): it keeps its position and
+// normal rather than risk leaving the surface.
+#ifndef pcc_Repulsion_h
+#define pcc_Repulsion_h
+
+#include "APSS.h"
+#include "WLOP.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace pcc
+{
+
+/// The two readings of eq. (5).
+enum class RepulsionAngleMode
+{
+  AsPrinted, ///< varpi = min{|l'|, Lavg} / (2 pi |x - c|), at most pi/4
+  ArcLength  ///< varpi = min{|l'|, Lavg} / |x - c|, at most pi/4
+};
+
+/// What one repulsion step did.
+enum class RepulsionOutcome
+{
+  Moved,
+  NoRepulsion, ///< no other particle within the cut-off, or l' = 0
+  Degenerate   ///< a fit was degenerate or the rotation undefined: the particle stays
+};
+
+/// The parameters of a repulsion step.
+struct RepulsionSettings
+{
+  double SupportRadius = 0.0;  ///< h: WLOP's support (cut-off WLOPCutoff(h)) and the APSS weights
+  double RepulsionMu = 0.45;   ///< mu of the repulsion term
+  double AverageSpacing = 0.0; ///< Lavg of eq. (5)
+  RepulsionAngleMode AngleMode = RepulsionAngleMode::AsPrinted;
+  int NumberOfProjections = 3;
+};
+
+/// The divisor k of eq. (5): 2 pi as printed, 1 for the arc-length reading.
+inline double RepulsionAngleDivisor(RepulsionAngleMode mode)
+{
+  return mode == RepulsionAngleMode::AsPrinted ? 2.0 * 3.14159265358979323846 : 1.0;
+}
+
+/// The rotation angle of eq. (5) for a tangential repulsion of length `tangentialLength` at
+/// distance `distance` > 0 from the sphere's centre.
+inline double RepulsionAngle(
+  double tangentialLength, double averageSpacing, double distance, RepulsionAngleMode mode)
+{
+  const double k = RepulsionAngleDivisor(mode);
+  const double quarter = 0.25 * 3.14159265358979323846;
+  return std::min(std::min(tangentialLength, averageSpacing) / (k * distance), quarter);
+}
+
+/// Rodrigues' rotation of v about the unit axis `axis` (through the origin) by `angle`.
+inline void RotateAboutAxis(const double v[3], const double axis[3], double angle, double out[3])
+{
+  const double cosine = std::cos(angle);
+  const double sine = std::sin(angle);
+  const double cross[3] = { axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
+    axis[0] * v[1] - axis[1] * v[0] };
+  const double dot = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+  for (int c = 0; c < 3; ++c)
+  {
+    out[c] = v[c] * cosine + cross[c] * sine + axis[c] * dot * (1.0 - cosine);
+  }
+}
+
+/**
+ * One repulsion step of particle `self` among the particles (xyz triples `particles`, unit
+ * `normals`, WLOP densities `density` = w_q, all at the previous step). `neighbors(const double
+ * y[3], const Index*& ids)` returns the number of candidate particle ids near y (at least those
+ * closer than SupportRadius; the particle itself may be among them) and points `ids` at them.
+ * Writes the new position and unit normal (the old ones unless the outcome is Moved).
+ */
+template<typename Index, typename NeighborQuery>
+RepulsionOutcome RepulsionStep(Index self, const double* particles, const double* normals,
+  const double* density, NeighborQuery&& neighbors, const RepulsionSettings& settings,
+  double result[3], double resultNormal[3])
+{
+  const double* x = particles + 3 * self;
+  const double* n = normals + 3 * self;
+  for (int c = 0; c < 3; ++c)
+  {
+    result[c] = x[c];
+    resultNormal[c] = n[c];
+  }
+  const double h = settings.SupportRadius;
+
+  const Index* ids = nullptr;
+  const std::size_t count = neighbors(x, ids);
+  double l[3];
+  if (!WLOPRepulsion(x, self, Neighbors(particles, ids, count), density, h, settings.RepulsionMu, l))
+  {
+    return RepulsionOutcome::NoRepulsion;
+  }
+  const double ln = l[0] * n[0] + l[1] * n[1] + l[2] * n[2];
+  const double tangent[3] = { l[0] - ln * n[0], l[1] - ln * n[1], l[2] - ln * n[2] };
+  const double length =
+    std::sqrt(tangent[0] * tangent[0] + tangent[1] * tangent[1] + tangent[2] * tangent[2]);
+  if (!(length > 0.0))
+  {
+    return RepulsionOutcome::NoRepulsion;
+  }
+
+  const APSSFitResult fit = APSSFit(x, particles, normals, ids, count, h);
+  double moved[3];
+  if (fit.Shape == APSSShape::Sphere)
+  {
+    const double v[3] = { x[0] - fit.Center[0], x[1] - fit.Center[1], x[2] - fit.Center[2] };
+    const double distance = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    double axis[3] = { v[1] * tangent[2] - v[2] * tangent[1], v[2] * tangent[0] - v[0] * tangent[2],
+      v[0] * tangent[1] - v[1] * tangent[0] };
+    const double axisLength = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    // l' along x - c: the particle's normal is far from the fit's, there is no tangent to turn in.
+    if (!(axisLength > 1e-12 * distance * length))
+    {
+      return RepulsionOutcome::Degenerate;
+    }
+    for (double& a : axis)
+    {
+      a /= axisLength;
+    }
+    const double angle =
+      RepulsionAngle(length, settings.AverageSpacing, distance, settings.AngleMode);
+    double w[3];
+    RotateAboutAxis(v, axis, angle, w);
+    for (int c = 0; c < 3; ++c)
+    {
+      moved[c] = fit.Center[c] + w[c];
+    }
+  }
+  else if (fit.Shape == APSSShape::Plane)
+  {
+    const double step = std::min(length, settings.AverageSpacing) /
+      RepulsionAngleDivisor(settings.AngleMode) / length;
+    for (int c = 0; c < 3; ++c)
+    {
+      moved[c] = x[c] + step * tangent[c];
+    }
+  }
+  else
+  {
+    return RepulsionOutcome::Degenerate;
+  }
+
+  double projected[3];
+  APSSFitResult last = fit;
+  if (!APSSProject<Index>(moved, particles, normals, neighbors, h, settings.NumberOfProjections,
+        0.0, projected, &last))
+  {
+    return RepulsionOutcome::Degenerate;
+  }
+  double normal[3];
+  if (!last.GetNormal(projected, normal))
+  {
+    return RepulsionOutcome::Degenerate;
+  }
+  const double sign = normal[0] * n[0] + normal[1] * n[1] + normal[2] * n[2] < 0.0 ? -1.0 : 1.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    result[c] = projected[c];
+    resultNormal[c] = sign * normal[c];
+  }
+  return RepulsionOutcome::Moved;
+}
+
+} // namespace pcc
+
+#endif
