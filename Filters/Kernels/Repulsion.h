@@ -112,7 +112,8 @@ RepulsionOutcome RepulsionStep(Index self, const double* particles, const double
   const Index* ids = nullptr;
   const std::size_t count = neighbors(x, ids);
   double l[3];
-  if (!WLOPRepulsion(x, self, Neighbors(particles, ids, count), density, h, settings.RepulsionMu, l))
+  if (!WLOPRepulsion(
+        x, self, Neighbors(particles, ids, count), density, h, settings.RepulsionMu, l))
   {
     return RepulsionOutcome::NoRepulsion;
   }
