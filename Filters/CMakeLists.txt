@@ -2,7 +2,10 @@
 set(classes
   vtkAPSSRepulsion
   vtkConsolidationSelection
+  vtkInterpolatoryUpsampling
+  vtkIterativeConsolidation
   vtkMeanShiftOutlierRemoval
+  vtkOrientedNormalEstimation
   vtkPointCloudQuality
   vtkPointCloudReader
   vtkPointCloudUtilities
@@ -14,12 +17,17 @@ set(classes
 # Kernels: plain C++17 + Eigen, no VTK (CI greps for it). Headers are private to the module but
 # the tests include them directly.
 set(kernel_sources
-  Kernels/DepthRaster.cxx)
+  Kernels/DepthRaster.cxx
+  Kernels/NormalOrientation.cxx)
 set(kernel_headers
   Kernels/APSS.h
   Kernels/BucketedPoints.h
   Kernels/DepthRaster.h
   Kernels/MeanShift.h
+  Kernels/NormalOrientation.h
+  Kernels/OneRing.h
+  Kernels/PCANormal.h
+  Kernels/PNTriangle.h
   Kernels/PointTriangleDistance.h
   Kernels/Random.h
   Kernels/Repulsion.h

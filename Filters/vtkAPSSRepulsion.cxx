@@ -236,7 +236,17 @@ int vtkAPSSRepulsion::RequestData(
   std::vector<unsigned char> moved(static_cast<std::size_t>(n), 0);
   vtkSMPThreadLocalObject<vtkIdList> localIds;
   vtkSMPThreadLocalObject<vtkIdList> localCandidates;
+  vtkSMPThreadLocalObject<vtkIdList> localSurfaceIds;
+  vtkSMPThreadLocalObject<vtkIdList> localSurfaceCandidates;
   const double cutoff = pcc::WLOPCutoff(h);
+  // The surface the particles move along: the APSS of the particles as they come in (see
+  // Kernels/Repulsion.h for why it must not follow them).
+  std::vector<double> surface = particles;
+  const std::vector<double> surfaceNormals = normals;
+  vtkSmartPointer<vtkPolyData> surfaceSet = WrapCoordinates(surface);
+  vtkNew<vtkStaticPointLocator> surfaceLocator;
+  surfaceLocator->SetDataSet(surfaceSet);
+  surfaceLocator->BuildLocator();
   // Larger than a move of the AS_PRINTED reading (at most Lavg / (2 pi) = h / (4 pi) with the
   // automatic h) and most of ARC_LENGTH's (mu x the cut-off = 0.34 h at most); farther moves
   // query again.
@@ -270,6 +280,8 @@ int vtkAPSSRepulsion::RequestData(
       {
         vtkIdList* candidates = localCandidates.Local();
         vtkIdList* list = localIds.Local();
+        vtkIdList* surfaceCandidates = localSurfaceCandidates.Local();
+        vtkIdList* surfaceList = localSurfaceIds.Local();
         double& maximumMove = localMaximumMove.Local();
         vtkIdType& stuck = localStuck.Local();
         const double* anchor = nullptr;
@@ -284,6 +296,17 @@ int vtkAPSSRepulsion::RequestData(
           {
             locator->FindPointsWithinRadius(h, y, list);
             source = list;
+          }
+          ids = source->GetPointer(0);
+          return static_cast<std::size_t>(source->GetNumberOfIds());
+        };
+        const auto surfaceNeighbors = [&](const double* y, const vtkIdType*& ids) -> std::size_t
+        {
+          vtkIdList* source = surfaceCandidates;
+          if (pcc::detail::Distance2(y, anchor) > margin * margin)
+          {
+            surfaceLocator->FindPointsWithinRadius(h, y, surfaceList);
+            source = surfaceList;
           }
           ids = source->GetPointer(0);
           return static_cast<std::size_t>(source->GetNumberOfIds());
@@ -308,8 +331,10 @@ int vtkAPSSRepulsion::RequestData(
           }
           anchor = &particles[3 * i];
           locator->FindPointsWithinRadius(h + margin, anchor, candidates);
-          const pcc::RepulsionOutcome outcome = pcc::RepulsionStep<vtkIdType>(
-            i, particles.data(), normals.data(), density.data(), neighbors, settings, y, m);
+          surfaceLocator->FindPointsWithinRadius(h + margin, anchor, surfaceCandidates);
+          const pcc::RepulsionOutcome outcome =
+            pcc::RepulsionStep<vtkIdType>(i, particles.data(), normals.data(), density.data(),
+              neighbors, surface.data(), surfaceNormals.data(), surfaceNeighbors, settings, y, m);
           if (outcome == pcc::RepulsionOutcome::Degenerate)
           {
             ++stuck;

@@ -233,7 +233,7 @@ int vtkConsolidationSelection::MergeNew(vtkPointSet* p, vtkPointSet* q, vtkPolyD
   if (nq > 0)
   {
     const std::vector<double> distances2 = NearestDistances2(q, p, pLocator);
-    const double threshold = this->Factor * spacing;
+    const double threshold = std::max(this->Factor * spacing, this->MinimumMergeDistance);
     const double threshold2 = threshold * threshold;
     for (vtkIdType i = 0; i < nq; ++i)
     {
@@ -328,6 +328,7 @@ void vtkConsolidationSelection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mode: " << (this->Mode == REMOVE_FAR ? "RemoveFar" : "MergeNew") << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Factor: " << this->Factor << "\n";
+  os << indent << "MinimumMergeDistance: " << this->MinimumMergeDistance << "\n";
   os << indent << "Iteration: " << this->Iteration << "\n";
   os << indent << "ComputedRadius: " << this->ComputedRadius << "\n";
   os << indent << "ComputedSpacing: " << this->ComputedSpacing << "\n";

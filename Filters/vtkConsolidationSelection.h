@@ -10,8 +10,9 @@
  *   radius stays), in P's order, with P's point data. The radius is Radius when set, else 2 x
  *   the mean distance of a q to its nearest other q (GetComputedRadius() reports the one used).
  * - MergeNew (the merge of Section IV-D): the output is P followed by every q that has no p
- *   within Factor x L_pnt (a q at exactly that distance is not merged), in Q's order; L_pnt is
- *   the mean nearest-neighbour distance of P (GetComputedSpacing()). Q is compared with P only,
+ *   within max(Factor x L_pnt, MinimumMergeDistance) (a q at exactly that distance is not
+ *   merged), in Q's order; L_pnt is the mean nearest-neighbour distance of P
+ *   (GetComputedSpacing()). Q is compared with P only,
  *   not with the other q. P's point data are copied; the merged points get zeros in them,
  *   except "Inserted" (unsigned char) = 1, "Iteration" (int) = Iteration, and Q's normals when
  *   both P and Q have active normals. P's points keep their own "Inserted" and "Iteration"
@@ -79,6 +80,18 @@ public:
 
   ///@{
   /**
+   * MergeNew: a q is never merged within this distance of a p (world units), whatever
+   * Factor x L_pnt is. On a noisy scan a denoised sample lies about the noise away from the
+   * nearest noisy input point, which is more than L_pnt / 2: with the paper's rule alone nearly
+   * every up-sampled point is merged, also where the scan has no hole (vtkIterativeConsolidation
+   * sets h/3, the up-sampling spacing). Default 0 (the paper's rule), range [0, 1e100].
+   */
+  vtkSetClampMacro(MinimumMergeDistance, double, 0.0, 1e100);
+  vtkGetMacro(MinimumMergeDistance, double);
+  ///@}
+
+  ///@{
+  /**
    * MergeNew: the value of the "Iteration" array on the merged points. Default 0, range
    * [0, VTK_INT_MAX].
    */
@@ -107,6 +120,7 @@ protected:
   int Mode = REMOVE_FAR;
   double Radius = 0.0;
   double Factor = 0.5;
+  double MinimumMergeDistance = 0.0;
   int Iteration = 0;
   double ComputedRadius = 0.0;
   double ComputedSpacing = 0.0;

@@ -3,7 +3,10 @@
 #include "CommandLine.h"
 #include "Render.h"
 
+#include "vtkAPSSRepulsion.h"
+#include "vtkIterativeConsolidation.h"
 #include "vtkMeanShiftOutlierRemoval.h"
+#include "vtkOrientedNormalEstimation.h"
 #include "vtkPointCloudQuality.h"
 #include "vtkPointCloudReader.h"
 #include "vtkPointCloudUtilities.h"
@@ -12,7 +15,9 @@
 #include "vtkVirtualScanner.h"
 #include "vtkWLOPFilter.h"
 
+#include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
@@ -41,6 +46,9 @@ commands:
   convert IN -o OUT      convert between point-cloud formats
   outliers IN -o OUT     mean-shift outlier removal (paper IV-B)
   wlop IN -o OUT         WLOP particles: a denoised, uniform down-sampling (paper Appendix I)
+  normals IN -o OUT      oriented normals (PCA + minimum spanning tree orientation)
+  repulse IN -o OUT      move particles along their APSS into holes (paper IV-C)
+  run IN -o OUT          the whole iterative consolidation (denoise, remove outliers, fill holes)
   demo                   scan a built-in shape, evaluate it, write PLY files and a PNG
 
 MESH is a triangle mesh file (.ply .obj .off .stl .vtp) or a built-in shape: sphere, torus,
@@ -97,6 +105,41 @@ const char* const WlopUsage = R"(usage: consolidate wlop IN -o OUT [options]
   --even-start       draw the particles inversely to the input density (clean scans of uneven
                      density; outliers are sparse too and would be drawn more often)
   --no-projection    skip the final attraction-only step (keeps the last repulsion's offsets)
+)";
+
+const char* const NormalsUsage = R"(usage: consolidate normals IN -o OUT [options]
+  --k K              neighbours of the PCA fit (default 20)
+  --orientation O    mst (default: consistent over a minimum spanning tree, outward), viewpoint
+                     (towards --viewpoint) or none (as computed)
+  --viewpoint X,Y,Z  the point normals face with --orientation viewpoint (default 0,0,0)
+  --flip             reverse every normal
+)";
+
+const char* const RepulseUsage = R"(usage: consolidate repulse IN -o OUT [options]
+  IN needs normals; without them they are computed (as `consolidate normals` does).
+  --iterations N     repulsion iterations (default 40)
+  --mu M             repulsion weight in [0, 0.5) (default 0.45)
+  --radius H         support radius in world units (default: 2 x the mean particle spacing)
+  --arc-length       angle of eq. (5) without its 2 pi (faster, oscillates; docs/ALGORITHM.md)
+)";
+
+const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
+  --reference MESH   also print the quality figures of the result against the true surface
+  --mode M           consolidated (default: the final particles refined to --spacing, with
+                     normals) or augmented (the input inliers untouched plus inserted points)
+  --spacing S        spacing of the consolidated output (default: the input's mean NN distance)
+  --fraction F       initial particles as a fraction of the input (default: 5 %, 20 % if small)
+  --mu M             repulsion weight in [0, 0.5) (default 0.45)
+  --radius H         support radius in world units (default: 2 x the mean particle spacing)
+  --wlop-iterations N       WLOP iterations per pass (default 20)
+  --repulsion-iterations N  repulsion iterations per pass (default 40)
+  --passes N         maximum number of passes (default 10)
+  --stop F           stop when a pass merges fewer than F x the particles (default 0.005)
+  --frozen NAME      input array whose nonzero points never move (thin features)
+  --no-outliers      skip the outlier removal
+  --no-repulsion     skip the repulsion (no hole filling: the paper's Fig. 2 top row)
+  --seed S           random seed of the initial particles (default 1)
+  --particles-out F  also write the final particles (with normals)
 )";
 
 const char* const DemoUsage = R"(usage: consolidate demo [options]
@@ -452,6 +495,209 @@ int Wlop(const Arguments& args)
   return 0;
 }
 
+// The normals filter configured from the command line (normals, and repulse without normals).
+vtkSmartPointer<vtkOrientedNormalEstimation> MakeNormals(const Arguments& args)
+{
+  auto normals = vtkSmartPointer<vtkOrientedNormalEstimation>::New();
+  normals->SetNumberOfNeighbors(static_cast<int>(args.Integer("k", 20, 2, 256)));
+  const std::string orientation = args.String("orientation", "mst");
+  if (!normals->SetOrientationModeByName(orientation.c_str()))
+  {
+    throw UsageError("--orientation: unknown mode '" + orientation + "'");
+  }
+  if (args.Has("viewpoint"))
+  {
+    double v[3];
+    char tail = 0;
+    if (std::sscanf(
+          args.String("viewpoint", "").c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3)
+    {
+      throw UsageError("--viewpoint: expected X,Y,Z");
+    }
+    normals->SetViewpoint(v);
+  }
+  normals->SetFlipNormals(args.Flag("flip"));
+  return normals;
+}
+
+int NormalsCommand(const Arguments& args)
+{
+  const std::string in = args.OnlyPositional("IN");
+  const std::string out = RequireOutput(args);
+  const auto points = LoadPoints(in);
+  auto normals = MakeNormals(args);
+  normals->SetInputData(points);
+  Progress::Attach(normals, "normals");
+  const Stopwatch clock;
+  Run(normals, "normals");
+  const double seconds = clock.Seconds();
+  SavePoints(normals->GetOutput(), out);
+  std::cout << "normals: " << points->GetNumberOfPoints()
+            << " points, k = " << normals->GetComputedNumberOfNeighbors() << ", "
+            << normals->GetNumberOfComponents() << " components, "
+            << normals->GetNumberOfDegeneratePoints() << " degenerate, " << std::setprecision(3)
+            << seconds << " s -> " << out << "\n";
+  if (args.Has("json"))
+  {
+    Json j;
+    j.Integer("points", points->GetNumberOfPoints())
+      .Integer("neighbors", normals->GetComputedNumberOfNeighbors())
+      .Integer("components", normals->GetNumberOfComponents())
+      .Integer("degenerate", normals->GetNumberOfDegeneratePoints())
+      .Number("seconds", seconds);
+    j.Save(args.String("json", ""));
+  }
+  return 0;
+}
+
+int Repulse(const Arguments& args)
+{
+  const std::string in = args.OnlyPositional("IN");
+  const std::string out = RequireOutput(args);
+  vtkSmartPointer<vtkPolyData> particles = LoadPoints(in);
+  double normalSeconds = 0.0;
+  if (!particles->GetPointData()->GetNormals() && !particles->GetPointData()->GetArray("Normals"))
+  {
+    auto normals = MakeNormals(args);
+    normals->SetInputData(particles);
+    Progress::Attach(normals, "normals");
+    const Stopwatch clock;
+    Run(normals, "normals");
+    normalSeconds = clock.Seconds();
+    particles = vtkSmartPointer<vtkPolyData>::New();
+    particles->ShallowCopy(normals->GetOutput());
+  }
+  vtkNew<vtkAPSSRepulsion> repulsion;
+  repulsion->SetInputData(particles);
+  repulsion->SetNumberOfIterations(static_cast<int>(args.Integer("iterations", 40, 0, 10000)));
+  repulsion->SetRepulsionMu(args.Double("mu", 0.45, 0.0, 0.4999));
+  repulsion->SetSupportRadius(args.Double("radius", 0.0, 0.0, 1e300));
+  if (args.Flag("arc-length"))
+  {
+    repulsion->SetAngleModeToArcLength();
+  }
+  Progress::Attach(repulsion, "repulse");
+  const Stopwatch clock;
+  Run(repulsion, "repulse");
+  const double seconds = clock.Seconds();
+  SavePoints(repulsion->GetOutput(), out);
+  std::cout << "repulse: " << particles->GetNumberOfPoints()
+            << " particles, h = " << repulsion->GetComputedSupportRadius() << ", "
+            << repulsion->GetNumberOfIterationsRun() << " iterations, largest move "
+            << repulsion->GetLargestMove() << ", " << repulsion->GetNumberOfStuckParticles()
+            << " stuck, " << std::setprecision(3) << seconds << " s -> " << out << "\n";
+  if (args.Has("json"))
+  {
+    Json j;
+    j.Integer("particles", particles->GetNumberOfPoints())
+      .Number("support_radius", repulsion->GetComputedSupportRadius())
+      .Integer("iterations", repulsion->GetNumberOfIterationsRun())
+      .Number("largest_move", repulsion->GetLargestMove())
+      .Integer("stuck", repulsion->GetNumberOfStuckParticles())
+      .Number("normal_seconds", normalSeconds)
+      .Number("seconds", seconds);
+    j.Save(args.String("json", ""));
+  }
+  return 0;
+}
+
+int RunCommand(const Arguments& args)
+{
+  const std::string in = args.OnlyPositional("IN");
+  const std::string out = RequireOutput(args);
+  const auto points = LoadPoints(in);
+  vtkSmartPointer<vtkPolyData> reference;
+  if (args.Has("reference"))
+  {
+    reference = LoadMesh(args.String("reference", ""));
+  }
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(points);
+  const std::string mode = args.String("mode", "consolidated");
+  if (mode != "consolidated" && mode != "augmented")
+  {
+    throw UsageError("--mode: '" + mode + "' is neither consolidated nor augmented");
+  }
+  consolidation->SetOutputMode(mode == "consolidated" ? vtkIterativeConsolidation::CONSOLIDATED
+                                                      : vtkIterativeConsolidation::AUGMENTED);
+  consolidation->SetTargetSpacing(args.Double("spacing", 0.0, 0.0, 1e300));
+  consolidation->SetParticleFraction(args.Double("fraction", 0.0, 0.0, 1.0));
+  consolidation->SetRepulsionMu(args.Double("mu", 0.45, 0.0, 0.4999));
+  consolidation->SetSupportRadius(args.Double("radius", 0.0, 0.0, 1e300));
+  consolidation->SetWLOPIterations(static_cast<int>(args.Integer("wlop-iterations", 20, 1, 1000)));
+  consolidation->SetRepulsionIterations(
+    static_cast<int>(args.Integer("repulsion-iterations", 40, 0, 10000)));
+  consolidation->SetMaximumNumberOfIterations(static_cast<int>(args.Integer("passes", 10, 1, 100)));
+  consolidation->SetStopFraction(args.Double("stop", 0.005, 0.0, 1.0));
+  if (args.Has("frozen"))
+  {
+    consolidation->SetFrozenArrayName(args.String("frozen", "").c_str());
+  }
+  consolidation->SetEnableOutlierRemoval(!args.Flag("no-outliers"));
+  consolidation->SetEnableRepulsion(!args.Flag("no-repulsion"));
+  consolidation->SetRandomSeed(static_cast<int>(args.Integer("seed", 1, 0, 2147483647)));
+  Progress::Attach(consolidation, "consolidate");
+  const Stopwatch clock;
+  Run(consolidation, "consolidate");
+  const double seconds = clock.Seconds();
+  vtkPolyData* result = consolidation->GetOutput();
+  SavePoints(result, out);
+  if (args.Has("particles-out"))
+  {
+    SavePoints(consolidation->GetOutput(1), args.String("particles-out", ""));
+  }
+
+  vtkFieldData* fd = result->GetFieldData();
+  const auto column = [fd](const char* name, vtkIdType pass)
+  { return static_cast<long long>(fd->GetArray(name)->GetComponent(pass, 0)); };
+  std::cout << "run: " << points->GetNumberOfPoints() << " points in, "
+            << result->GetNumberOfPoints() << " out (" << mode
+            << "), h = " << consolidation->GetComputedSupportRadius() << ", "
+            << consolidation->GetNumberOfIterationsRun() << " passes, " << std::setprecision(3)
+            << seconds << " s -> " << out << "\n";
+  std::cout << "  pass  particles  alive  outlier particles  outlier points  up-sampled  merged"
+               "  seconds\n";
+  for (vtkIdType pass = 0; pass < consolidation->GetNumberOfIterationsRun(); ++pass)
+  {
+    std::cout << std::setw(6) << pass << std::setw(11) << column("PassParticles", pass)
+              << std::setw(7) << column("PassAlive", pass) << std::setw(19)
+              << column("PassOutliersRemoved", pass) << std::setw(16)
+              << column("PassPointsRemoved", pass) << std::setw(12) << column("PassInserted", pass)
+              << std::setw(8) << column("PassMerged", pass) << std::setw(9) << std::fixed
+              << std::setprecision(2) << fd->GetArray("PassSeconds")->GetComponent(pass, 0)
+              << std::defaultfloat << "\n";
+  }
+  vtkSmartPointer<vtkPointCloudQuality> quality;
+  if (reference)
+  {
+    quality = Evaluate(result, reference, points, args);
+    std::cout << "quality against the reference:\n";
+    PrintFigures(quality, std::cout);
+  }
+  if (args.Has("json"))
+  {
+    Json j;
+    j.Integer("points_in", points->GetNumberOfPoints())
+      .Integer("points_out", result->GetNumberOfPoints())
+      .Text("mode", mode)
+      .Number("support_radius", consolidation->GetComputedSupportRadius())
+      .Number("average_spacing", consolidation->GetComputedAverageSpacing())
+      .Number("particle_fraction", consolidation->GetComputedParticleFraction())
+      .Number("target_spacing", consolidation->GetComputedTargetSpacing())
+      .Integer("passes", consolidation->GetNumberOfIterationsRun())
+      .Integer("outlier_particles", consolidation->GetNumberOfOutlierParticles())
+      .Integer("outlier_points", consolidation->GetNumberOfOutlierPoints())
+      .Integer("merged_points", consolidation->GetNumberOfMergedPoints())
+      .Number("seconds", seconds);
+    if (quality)
+    {
+      j.Object("quality", FiguresJson(quality));
+    }
+    j.Save(args.String("json", ""));
+  }
+  return 0;
+}
+
 int Demo(const Arguments& args)
 {
   if (!args.Positional().empty())
@@ -548,6 +794,16 @@ int main(int argc, char** argv)
     { "wlop",
       { Wlop, { "output", "fraction", "particles", "mu", "radius", "iterations", "seed" },
         { "even-start", "no-projection" }, WlopUsage } },
+    { "normals",
+      { NormalsCommand, { "output", "k", "orientation", "viewpoint" }, { "flip" }, NormalsUsage } },
+    { "repulse",
+      { Repulse, { "output", "iterations", "mu", "radius", "k", "orientation", "viewpoint" },
+        { "arc-length", "flip" }, RepulseUsage } },
+    { "run",
+      { RunCommand,
+        { "output", "reference", "mode", "spacing", "fraction", "mu", "radius", "wlop-iterations",
+          "repulsion-iterations", "passes", "stop", "frozen", "seed", "particles-out", "samples" },
+        { "no-outliers", "no-repulsion" }, RunUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };
   MessageCapture::Install();

@@ -11,7 +11,11 @@ set(pcc_tests
   TestAPSSRepulsion
   TestConsolidationSelection
   TestDepthRaster
+  TestInterpolatoryUpsampling
   TestMeanShiftOutlierRemoval
+  TestOrientedNormalEstimation
+  TestPCANormal
+  TestPNTriangle
   TestPointCloudIO
   TestPointCloudQuality
   TestPointTriangleDistance

@@ -385,8 +385,9 @@ TEST(RepulsionKernel, SphereStepTurnsAlongTheGreatCircle)
       settings.AngleMode = mode;
       double y[3];
       double m[3];
-      ASSERT_EQ(pcc::RepulsionStep<int>(0, sphere.Points.data(), sphere.Normals.data(),
-                  density.data(), all, settings, y, m),
+      ASSERT_EQ(
+        pcc::RepulsionStep<int>(0, sphere.Points.data(), sphere.Normals.data(), density.data(), all,
+          sphere.Points.data(), sphere.Normals.data(), all, settings, y, m),
         pcc::RepulsionOutcome::Moved);
       const double expected = std::min(length, averageSpacing) / pcc::RepulsionAngleDivisor(mode);
       const double pole[3] = { 0.0, 0.0, 1.0 };
@@ -432,8 +433,8 @@ TEST(RepulsionKernel, PlaneStepMovesAlongTheTangent)
     settings.AngleMode = mode;
     double y[3];
     double m[3];
-    ASSERT_EQ(pcc::RepulsionStep<int>(
-                0, points.data(), normals.data(), density.data(), all, settings, y, m),
+    ASSERT_EQ(pcc::RepulsionStep<int>(0, points.data(), normals.data(), density.data(), all,
+                points.data(), normals.data(), all, settings, y, m),
       pcc::RepulsionOutcome::Moved);
     EXPECT_NEAR(y[0], l[0] / pcc::RepulsionAngleDivisor(mode), 1e-15);
     EXPECT_NEAR(y[1], 0.0, 1e-15);
@@ -455,8 +456,8 @@ TEST(RepulsionKernel, StaysWithoutRepulsionOrWithADegenerateFit)
     const std::vector<double> normals = { 0, 0, 1, 0, 0, 1, 0, 0, 1 };
     const AllParticles all(3);
     const std::vector<double> density = Densities(points, all, 0.2);
-    EXPECT_EQ(pcc::RepulsionStep<int>(
-                0, points.data(), normals.data(), density.data(), all, settings, y, m),
+    EXPECT_EQ(pcc::RepulsionStep<int>(0, points.data(), normals.data(), density.data(), all,
+                points.data(), normals.data(), all, settings, y, m),
       pcc::RepulsionOutcome::NoRepulsion);
     EXPECT_EQ(y[0], 0.0);
     EXPECT_EQ(m[2], 1.0);
@@ -472,8 +473,8 @@ TEST(RepulsionKernel, StaysWithoutRepulsionOrWithADegenerateFit)
     }
     const AllParticles all(6);
     const std::vector<double> density = Densities(points, all, 0.2);
-    EXPECT_EQ(pcc::RepulsionStep<int>(
-                0, points.data(), normals.data(), density.data(), all, settings, y, m),
+    EXPECT_EQ(pcc::RepulsionStep<int>(0, points.data(), normals.data(), density.data(), all,
+                points.data(), normals.data(), all, settings, y, m),
       pcc::RepulsionOutcome::Degenerate);
     EXPECT_EQ(y[0], 0.0);
     EXPECT_EQ(y[1], 0.0);

@@ -1,0 +1,616 @@
+#include "vtkInterpolatoryUpsampling.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointCloudUtilities.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "Kernels/OneRing.h"
+#include "Kernels/PNTriangle.h"
+#include "Kernels/Statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkInterpolatoryUpsampling);
+
+namespace
+{
+
+// One-ring neighbours within this fraction of the minimum spacing of the centre or of a nearer
+// neighbour are near-duplicates: they would only span slivers.
+constexpr double DuplicateFraction = 0.1;
+
+// Neighbours whose normal makes more than 60 degrees with the centre's are not interpolated
+// across (the other side of a thin part, or a crease too sharp for one PN triangle), nor ones
+// more than 45 degrees above or below the tangent plane.
+constexpr double MinimumNormalCosine = 0.5;
+constexpr double MaximumSlope = 1.0;
+
+// Centres whose proposals are computed together: bounds the proposal buffer (NumberOfNeighbors
+// slots per centre) however many centres a round has.
+constexpr vtkIdType BlockSize = 16384;
+
+// The first neighbour search radius of a new centre: this many times its distance to the nearest
+// point when it was proposed (about the spacing after its round), which usually holds its
+// NumberOfNeighbors nearest points.
+constexpr double SearchRadiusFactor = 2.5;
+
+// A proposed point: position, interpolated normal, and its distance to the nearest existing
+// point (the acceptance order, farthest first).
+struct Proposal
+{
+  double X[3];
+  double N[3];
+  double Nearest;
+};
+
+// A point set over `xyz` (shared, not copied) for the locator.
+vtkSmartPointer<vtkPolyData> WrapCoordinates(std::vector<double>& xyz)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetNumberOfComponents(3);
+  array->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
+  vtkNew<vtkPoints> points;
+  points->SetData(array);
+  auto set = vtkSmartPointer<vtkPolyData>::New();
+  set->SetPoints(points);
+  return set;
+}
+
+vtkSmartPointer<vtkStaticPointLocator> BuildLocator(vtkPolyData* set)
+{
+  auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  locator->SetDataSet(set);
+  locator->BuildLocator();
+  return locator;
+}
+
+double Distance2(const double* a, const double* b)
+{
+  const double dx = a[0] - b[0];
+  const double dy = a[1] - b[1];
+  const double dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+Eigen::Vector3d Vector(const double* x)
+{
+  return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+// The `count` nearest points of `x`, as (squared distance, id) sorted by that pair (so ties go
+// to the smaller id and the set is unique), in `nearest`. vtkStaticPointLocator's
+// FindClosestNPoints is several times slower than a radius query, so a ball of `radius` is tried
+// first, doubled up to 4 times while it holds fewer than `count` points; FindClosestNPoints only
+// when that fails (or radius is 0). The path taken depends only on x and radius, never on threads.
+void FindNearest(vtkStaticPointLocator* locator, const std::vector<double>& xyz, const double* x,
+  int count, double radius, vtkIdList* ids, std::vector<std::pair<double, vtkIdType>>& nearest)
+{
+  bool found = false;
+  for (int attempt = 0; attempt < 5 && radius > 0.0 && !found; ++attempt, radius *= 2.0)
+  {
+    locator->FindPointsWithinRadius(radius, x, ids);
+    found = ids->GetNumberOfIds() >= count;
+  }
+  if (!found)
+  {
+    locator->FindClosestNPoints(count, x, ids);
+  }
+  const vtkIdType size = ids->GetNumberOfIds();
+  nearest.resize(static_cast<std::size_t>(size));
+  for (vtkIdType m = 0; m < size; ++m)
+  {
+    const vtkIdType q = ids->GetId(m);
+    nearest[m] = { Distance2(x, &xyz[3 * q]), q };
+  }
+  const auto last = nearest.begin() + std::min<vtkIdType>(count, size);
+  std::partial_sort(nearest.begin(), last, nearest.end());
+  nearest.erase(last, nearest.end());
+}
+
+// A first search radius for the `count` nearest points of the points `ids` (into xyz): 1.25 x the
+// median, over at most 64 of them evenly spread in id order, of the distance to their count-th
+// nearest point.
+double SampleSearchRadius(vtkStaticPointLocator* locator, const std::vector<double>& xyz,
+  const std::vector<vtkIdType>& points, int count, vtkIdList* ids)
+{
+  if (points.empty())
+  {
+    return 0.0;
+  }
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 64);
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < points.size(); i += step)
+  {
+    const double* x = &xyz[3 * points[i]];
+    locator->FindClosestNPoints(count, x, ids);
+    double r2 = 0.0;
+    for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
+    {
+      r2 = std::max(r2, Distance2(x, &xyz[3 * ids->GetId(m)]));
+    }
+    radii.push_back(std::sqrt(r2));
+  }
+  return 1.25 * pcc::Median(radii);
+}
+
+// Mean over the points of their mean distance to their k nearest other points.
+double AverageSpacing(const std::vector<double>& xyz, vtkStaticPointLocator* locator, int k)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  std::vector<vtkIdType> all(static_cast<std::size_t>(n));
+  std::iota(all.begin(), all.end(), vtkIdType(0));
+  vtkNew<vtkIdList> sampleIds;
+  const double radius = SampleSearchRadius(locator, xyz, all, k + 1, sampleIds);
+  std::vector<double> spacing(static_cast<std::size_t>(n));
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> localNearest;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = localIds.Local();
+      auto& nearest = localNearest.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        FindNearest(locator, xyz, &xyz[3 * i], k + 1, radius, ids, nearest);
+        // The point itself is among them unless k + 1 duplicates are.
+        double sum = 0.0;
+        int used = 0;
+        for (std::size_t m = 0; m < nearest.size() && used < k; ++m)
+        {
+          if (nearest[m].second != i)
+          {
+            sum += std::sqrt(nearest[m].first);
+            ++used;
+          }
+        }
+        spacing[i] = used > 0 ? sum / used : 0.0;
+      }
+    });
+  return pcc::Mean(spacing);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkInterpolatoryUpsampling::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkInterpolatoryUpsampling::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  this->ComputedSupportRadius = 0.0;
+  this->ComputedMinimumSpacing = 0.0;
+  this->NumberOfRoundsRun = 0;
+  this->NumberOfInsertedPoints = 0;
+
+  // --- Validate the particles and their normals.
+  const vtkIdType numberOfParticles = input ? input->GetNumberOfPoints() : 0;
+  if (numberOfParticles < 3)
+  {
+    vtkErrorMacro("Up-sampling needs at least 3 particles (got " << numberOfParticles << ").");
+    return 1;
+  }
+  std::string reason;
+  if (!vtkPointCloudUtilities::CheckCoordinates(input->GetPoints(), reason))
+  {
+    vtkErrorMacro("The particles are refused: " << reason);
+    return 1;
+  }
+  // Before any neighbour search: on a single location every query returns all points.
+  if (vtkPointCloudUtilities::GetBoundingBoxDiagonal(input) == 0.0)
+  {
+    vtkErrorMacro("All particles coincide: there is no surface to refine.");
+    return 1;
+  }
+  vtkDataArray* normalArray = input->GetPointData()->GetNormals();
+  if (!normalArray)
+  {
+    normalArray = input->GetPointData()->GetArray("Normals");
+  }
+  if (!normalArray)
+  {
+    vtkErrorMacro("The particles have no normals (active normals or an array named \"Normals\"): "
+                  "run vtkOrientedNormalEstimation first.");
+    return 1;
+  }
+  if (normalArray->GetNumberOfComponents() != 3 ||
+    normalArray->GetNumberOfTuples() != numberOfParticles)
+  {
+    vtkErrorMacro("The normals array \"" << (normalArray->GetName() ? normalArray->GetName() : "")
+                                         << "\" has " << normalArray->GetNumberOfComponents()
+                                         << " components and " << normalArray->GetNumberOfTuples()
+                                         << " tuples; 3 components per particle are needed.");
+    return 1;
+  }
+
+  // Every point of the refinement, particles first, then the new points as they are accepted;
+  // unit normals alongside.
+  std::vector<double> xyz(3 * static_cast<std::size_t>(numberOfParticles));
+  std::vector<double> normals(xyz.size());
+  for (vtkIdType i = 0; i < numberOfParticles; ++i)
+  {
+    input->GetPoint(i, &xyz[3 * i]);
+    double* n = &normals[3 * i];
+    normalArray->GetTuple(i, n);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      vtkErrorMacro("The normal of particle " << i << " is zero or not finite.");
+      return 1;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      n[c] /= length;
+    }
+  }
+
+  // --- Lengths.
+  double h = this->SupportRadius;
+  if (h == 0.0)
+  {
+    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
+    const int k =
+      static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, numberOfParticles - 1));
+    h = 2.0 * AverageSpacing(xyz, locator, k);
+    if (!(h > 0.0))
+    {
+      vtkErrorMacro("The particles' average spacing, and so the support radius, is 0.");
+      return 1;
+    }
+  }
+  double minimumSpacing = this->MinimumSpacing;
+  if (minimumSpacing == 0.0)
+  {
+    minimumSpacing =
+      this->TargetSpacing > 0.0 ? std::min(h / 3.0, this->TargetSpacing / 2.0) : h / 3.0;
+  }
+  this->ComputedSupportRadius = h;
+  this->ComputedMinimumSpacing = minimumSpacing;
+  const double minimumSpacing2 = minimumSpacing * minimumSpacing;
+
+  pcc::OneRingOptions ringOptions;
+  ringOptions.MaximumDistance = h;
+  ringOptions.DuplicateDistance = DuplicateFraction * minimumSpacing;
+  ringOptions.MinimumNormalCosine = MinimumNormalCosine;
+  ringOptions.MaximumSlope = MaximumSlope;
+  ringOptions.MaximumGapAngle = MaximumGapAngle;
+
+  // --- The first centres, with a search radius sampled from them.
+  std::vector<vtkIdType> centres;
+  std::vector<double> searchRadii;
+  vtkDataArray* aliveArray = input->GetPointData()->GetArray("Alive");
+  for (vtkIdType i = 0; i < numberOfParticles; ++i)
+  {
+    if (this->CentersMode == ALL || !aliveArray || aliveArray->GetComponent(i, 0) != 0.0)
+    {
+      centres.push_back(i);
+    }
+  }
+  {
+    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
+    vtkNew<vtkIdList> ids;
+    searchRadii.assign(
+      centres.size(), SampleSearchRadius(locator, xyz, centres, this->NumberOfNeighbors + 1, ids));
+  }
+
+  // --- Rounds.
+  const int slots = this->NumberOfNeighbors;
+  const double target = this->TargetSpacing;
+  struct Scratch
+  {
+    pcc::OneRingWorkspace<vtkIdType> Ring;
+    std::vector<std::pair<vtkIdType, vtkIdType>> Triangles;
+    std::vector<std::pair<double, vtkIdType>> Nearest;
+    std::vector<vtkIdType> Ids;
+  };
+  vtkSMPThreadLocal<Scratch> localScratch;
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, vtkIdType>>> localConflicts;
+  std::vector<Proposal> block;
+  std::vector<Proposal> proposals;
+  bool capped = false;
+  this->UpdateProgress(0.0);
+  for (int round = 0; round < this->MaximumNumberOfRounds && !centres.empty() && !capped; ++round)
+  {
+    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
+
+    // Proposals of every centre, from the points of the previous rounds only, in slots
+    // (centre, triangle) so that their order does not depend on the threads.
+    proposals.clear();
+    const vtkIdType numberOfCentres = static_cast<vtkIdType>(centres.size());
+    block.resize(static_cast<std::size_t>(std::min(BlockSize, numberOfCentres) * slots));
+    for (vtkIdType first = 0; first < numberOfCentres; first += BlockSize)
+    {
+      const vtkIdType last = std::min(first + BlockSize, numberOfCentres);
+      vtkSMPTools::For(first, last,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          Scratch& scratch = localScratch.Local();
+          vtkIdList* ids = localIds.Local();
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            if (vtkPointCloudUtilities::IsDesignatedThread())
+            {
+              this->CheckAbort();
+            }
+            if (this->GetAbortOutput())
+            {
+              return;
+            }
+            Proposal* slot = &block[static_cast<std::size_t>((i - first) * slots)];
+            for (int s = 0; s < slots; ++s)
+            {
+              slot[s].Nearest = -1.0;
+            }
+            const vtkIdType c = centres[i];
+            const double* x = &xyz[3 * c];
+            const double* n = &normals[3 * c];
+            FindNearest(locator, xyz, x, slots + 1, searchRadii[i], ids, scratch.Nearest);
+            scratch.Ids.clear();
+            for (const auto& q : scratch.Nearest)
+            {
+              scratch.Ids.push_back(q.second);
+            }
+            // Every point not in the list is at least `reach` from the centre.
+            const double reach = static_cast<int>(scratch.Nearest.size()) > slots
+              ? std::sqrt(scratch.Nearest.back().first)
+              : std::numeric_limits<double>::infinity();
+            scratch.Triangles.clear();
+            pcc::OneRing(x, n, xyz.data(), normals.data(), scratch.Ids.data(), scratch.Ids.size(),
+              ringOptions, scratch.Ring, scratch.Triangles);
+            // At most one triangle per ring neighbour, and the centre is not in its own ring.
+            const std::size_t count =
+              std::min(scratch.Triangles.size(), static_cast<std::size_t>(slots));
+            for (std::size_t t = 0; t < count; ++t)
+            {
+              const double* a = &xyz[3 * scratch.Triangles[t].first];
+              const double* b = &xyz[3 * scratch.Triangles[t].second];
+              if (target > 0.0 &&
+                std::sqrt(Distance2(x, a)) + std::sqrt(Distance2(a, b)) +
+                    std::sqrt(Distance2(b, x)) <=
+                  3.0 * target)
+              {
+                continue;
+              }
+              const pcc::PNTriangle patch(Vector(x), Vector(a), Vector(b), Vector(n),
+                Vector(&normals[3 * scratch.Triangles[t].first]),
+                Vector(&normals[3 * scratch.Triangles[t].second]));
+              Eigen::Vector3d normal;
+              if (!patch.Normal(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, normal))
+              {
+                continue;
+              }
+              const Eigen::Vector3d centre = patch.Centre();
+              Proposal& p = slot[t];
+              for (int k = 0; k < 3; ++k)
+              {
+                p.X[k] = centre[k];
+                p.N[k] = normal[k];
+              }
+              // The nearest existing point: from the centre's list when no point outside it can
+              // be nearer (outside points are at least reach - |p - c| away), else a search.
+              double d2 = std::numeric_limits<double>::infinity();
+              for (vtkIdType q : scratch.Ids)
+              {
+                d2 = std::min(d2, Distance2(p.X, &xyz[3 * q]));
+              }
+              if (std::sqrt(d2) > reach - std::sqrt(Distance2(p.X, x)))
+              {
+                const vtkIdType nearest = locator->FindClosestPoint(p.X);
+                d2 = Distance2(p.X, &xyz[3 * nearest]);
+              }
+              if (d2 >= minimumSpacing2)
+              {
+                p.Nearest = std::sqrt(d2);
+              }
+            }
+          }
+        });
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
+      for (std::size_t s = 0; s < static_cast<std::size_t>((last - first) * slots); ++s)
+      {
+        if (block[s].Nearest >= 0.0)
+        {
+          proposals.push_back(block[s]);
+        }
+      }
+    }
+    if (proposals.empty())
+    {
+      break;
+    }
+
+    // Acceptance order: farthest from the existing points first, ties by slot. A total order,
+    // so the sorted sequence is unique.
+    const vtkIdType numberOfProposals = static_cast<vtkIdType>(proposals.size());
+    std::vector<vtkIdType> order(proposals.size());
+    std::iota(order.begin(), order.end(), vtkIdType(0));
+    vtkSMPTools::Sort(order.begin(), order.end(),
+      [&](vtkIdType a, vtkIdType b)
+      {
+        return proposals[a].Nearest > proposals[b].Nearest ||
+          (proposals[a].Nearest == proposals[b].Nearest && a < b);
+      });
+    std::vector<double> ranked(3 * proposals.size());
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      std::copy_n(proposals[order[r]].X, 3, &ranked[3 * r]);
+    }
+
+    // Conflicts: pairs (r, e) of proposals closer than the minimum spacing with e ranked before
+    // r. Found in parallel, then sorted, so their order is unique too.
+    vtkSmartPointer<vtkPolyData> rankedSet = WrapCoordinates(ranked);
+    vtkSmartPointer<vtkStaticPointLocator> rankedLocator = BuildLocator(rankedSet);
+    for (auto& conflicts : localConflicts)
+    {
+      conflicts.clear();
+    }
+    vtkSMPTools::For(0, numberOfProposals,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        vtkIdList* ids = localIds.Local();
+        auto& conflicts = localConflicts.Local();
+        for (vtkIdType r = begin; r < end; ++r)
+        {
+          rankedLocator->FindPointsWithinRadius(minimumSpacing, &ranked[3 * r], ids);
+          for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
+          {
+            const vtkIdType e = ids->GetId(m);
+            if (e < r && Distance2(&ranked[3 * r], &ranked[3 * e]) < minimumSpacing2)
+            {
+              conflicts.emplace_back(r, e);
+            }
+          }
+        }
+      });
+    std::vector<std::pair<vtkIdType, vtkIdType>> conflicts;
+    for (auto& local : localConflicts)
+    {
+      conflicts.insert(conflicts.end(), local.begin(), local.end());
+    }
+    vtkSMPTools::Sort(conflicts.begin(), conflicts.end());
+
+    // Greedy acceptance in rank order: a proposal is kept unless one ranked before it and
+    // closer than the minimum spacing was kept.
+    const vtkIdType room = this->MaximumNumberOfInsertedPoints - this->NumberOfInsertedPoints;
+    std::vector<unsigned char> accepted(proposals.size(), 0);
+    std::vector<vtkIdType> next;
+    std::vector<double> nextRadii;
+    std::size_t conflict = 0;
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      bool isFree = true;
+      for (; conflict < conflicts.size() && conflicts[conflict].first == r; ++conflict)
+      {
+        isFree = isFree && !accepted[conflicts[conflict].second];
+      }
+      if (!isFree)
+      {
+        continue;
+      }
+      if (static_cast<vtkIdType>(next.size()) == room)
+      {
+        capped = true;
+        break;
+      }
+      accepted[r] = 1;
+      const Proposal& p = proposals[order[r]];
+      next.push_back(static_cast<vtkIdType>(xyz.size() / 3));
+      nextRadii.push_back(SearchRadiusFactor * p.Nearest);
+      xyz.insert(xyz.end(), p.X, p.X + 3);
+      normals.insert(normals.end(), p.N, p.N + 3);
+    }
+    if (next.empty())
+    {
+      break;
+    }
+    this->NumberOfInsertedPoints += static_cast<vtkIdType>(next.size());
+    this->NumberOfRoundsRun = round + 1;
+    centres.swap(next);
+    searchRadii.swap(nextRadii);
+    this->UpdateProgress(static_cast<double>(round + 1) / this->MaximumNumberOfRounds);
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+  }
+  if (capped)
+  {
+    vtkWarningMacro("Stopped at MaximumNumberOfInsertedPoints = "
+      << this->MaximumNumberOfInsertedPoints << " before the refinement was complete.");
+  }
+
+  // --- Output.
+  const vtkIdType total = static_cast<vtkIdType>(xyz.size() / 3);
+  const vtkIdType first = this->OutputUnion ? 0 : numberOfParticles;
+  const vtkIdType count = total - first;
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(count);
+  std::copy(xyz.begin() + 3 * first, xyz.end(), coordinates->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  output->SetPoints(points);
+
+  vtkNew<vtkFloatArray> normalsOut;
+  normalsOut->SetName("Normals");
+  normalsOut->SetNumberOfComponents(3);
+  normalsOut->SetNumberOfTuples(count);
+  vtkNew<vtkUnsignedCharArray> inserted;
+  inserted->SetName("Inserted");
+  inserted->SetNumberOfValues(count);
+  vtkNew<vtkIntArray> iteration;
+  iteration->SetName("Iteration");
+  iteration->SetNumberOfValues(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const vtkIdType id = first + i;
+    for (int k = 0; k < 3; ++k)
+    {
+      normalsOut->SetTypedComponent(i, k, static_cast<float>(normals[3 * id + k]));
+    }
+    const bool isNew = id >= numberOfParticles;
+    inserted->SetValue(i, isNew ? 1 : 0);
+    iteration->SetValue(i, isNew ? this->Iteration : -1);
+  }
+  output->GetPointData()->SetNormals(normalsOut);
+  output->GetPointData()->AddArray(inserted);
+  output->GetPointData()->AddArray(iteration);
+  vtkPointCloudUtilities::GenerateVertexCells(output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkInterpolatoryUpsampling::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CentersMode: " << (this->CentersMode == ALL ? "All" : "AliveOnly") << "\n";
+  os << indent << "SupportRadius: " << this->SupportRadius << "\n";
+  os << indent << "MinimumSpacing: " << this->MinimumSpacing << "\n";
+  os << indent << "TargetSpacing: " << this->TargetSpacing << "\n";
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "MaximumNumberOfRounds: " << this->MaximumNumberOfRounds << "\n";
+  os << indent << "MaximumNumberOfInsertedPoints: " << this->MaximumNumberOfInsertedPoints << "\n";
+  os << indent << "OutputUnion: " << (this->OutputUnion ? "On" : "Off") << "\n";
+  os << indent << "Iteration: " << this->Iteration << "\n";
+  os << indent << "ComputedSupportRadius: " << this->ComputedSupportRadius << "\n";
+  os << indent << "ComputedMinimumSpacing: " << this->ComputedMinimumSpacing << "\n";
+  os << indent << "NumberOfRoundsRun: " << this->NumberOfRoundsRun << "\n";
+  os << indent << "NumberOfInsertedPoints: " << this->NumberOfInsertedPoints << "\n";
+}

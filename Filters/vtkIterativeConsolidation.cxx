@@ -1,0 +1,562 @@
+#include "vtkIterativeConsolidation.h"
+
+#include "vtkAPSSRepulsion.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkConsolidationSelection.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkInterpolatoryUpsampling.h"
+#include "vtkMeanShiftOutlierRemoval.h"
+#include "vtkObjectFactory.h"
+#include "vtkOrientedNormalEstimation.h"
+#include "vtkPointCloudUtilities.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWLOPFilter.h"
+
+#include "Kernels/Statistics.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkIterativeConsolidation);
+
+namespace
+{
+
+enum Stage
+{
+  WLOP_STAGE,
+  OUTLIER_STAGE,
+  NORMAL_STAGE,
+  REPULSION_STAGE,
+  UPSAMPLING_STAGE,
+  SELECTION_STAGE,
+  NUMBER_OF_STAGES
+};
+const char* const StageNames[NUMBER_OF_STAGES] = { "WLOP", "outliers", "normals", "repulsion",
+  "upsampling", "selection" };
+
+// Runs one inner filter with its progress mapped onto [begin, end] of the composite's and its
+// error messages caught; returns the message of the first error ("" = none).
+class StageRunner
+{
+public:
+  StageRunner(vtkAlgorithm* owner)
+    : Owner(owner)
+  {
+  }
+
+  std::string Run(vtkAlgorithm* filter, double begin, double end)
+  {
+    filter->SetContainerAlgorithm(this->Owner);
+    this->Begin = begin;
+    this->End = end;
+    this->Error.clear();
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(this);
+    progress->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
+      {
+        auto* self = static_cast<StageRunner*>(data);
+        const double p = static_cast<vtkAlgorithm*>(caller)->GetProgress();
+        self->Owner->UpdateProgress(self->Begin + (self->End - self->Begin) * p);
+      });
+    vtkNew<vtkCallbackCommand> error;
+    error->SetClientData(this);
+    error->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void* message)
+      {
+        auto* self = static_cast<StageRunner*>(data);
+        if (self->Error.empty() && message)
+        {
+          self->Error = static_cast<const char*>(message);
+        }
+      });
+    const unsigned long progressTag = filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    const unsigned long errorTag = filter->AddObserver(vtkCommand::ErrorEvent, error);
+    filter->Update();
+    filter->RemoveObserver(progressTag);
+    filter->RemoveObserver(errorTag);
+    return this->Error;
+  }
+
+private:
+  vtkAlgorithm* Owner;
+  double Begin = 0.0;
+  double End = 1.0;
+  std::string Error;
+};
+
+// An unsigned char array of `n` copies of `value`.
+vtkSmartPointer<vtkUnsignedCharArray> Flags(const char* name, vtkIdType n, unsigned char value)
+{
+  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(n);
+  std::fill_n(array->GetPointer(0), n, value);
+  return array;
+}
+
+// A copy of `points` owned by a new poly data (what the inner filters' outputs are not).
+vtkSmartPointer<vtkPolyData> Keep(vtkPolyData* data)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(data);
+  return copy;
+}
+
+// The particles of the next pass: the current ones (no longer Alive, Frozen kept) followed by one
+// Alive, not Frozen particle per point of `points` merged in pass `pass`.
+vtkSmartPointer<vtkPolyData> NextParticles(vtkPolyData* particles, vtkPolyData* points, int pass)
+{
+  vtkDataArray* iteration = points->GetPointData()->GetArray("Iteration");
+  vtkDataArray* frozen = particles->GetPointData()->GetArray("Frozen");
+  const vtkIdType old = particles->GetNumberOfPoints();
+  vtkNew<vtkPoints> xyz;
+  xyz->SetDataTypeToDouble();
+  xyz->DeepCopy(particles->GetPoints());
+  std::vector<unsigned char> frozenFlags;
+  for (vtkIdType i = 0; i < old; ++i)
+  {
+    frozenFlags.push_back(frozen && frozen->GetComponent(i, 0) != 0.0 ? 1 : 0);
+  }
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    if (iteration && static_cast<int>(iteration->GetComponent(i, 0)) == pass)
+    {
+      xyz->InsertNextPoint(points->GetPoint(i));
+      frozenFlags.push_back(0);
+    }
+  }
+  const vtkIdType n = xyz->GetNumberOfPoints();
+  auto next = vtkSmartPointer<vtkPolyData>::New();
+  next->SetPoints(xyz);
+  auto alive = Flags("Alive", n, 0);
+  std::fill(alive->GetPointer(old), alive->GetPointer(0) + n, 1);
+  next->GetPointData()->AddArray(alive);
+  auto frozenArray = Flags("Frozen", n, 0);
+  std::copy(frozenFlags.begin(), frozenFlags.end(), frozenArray->GetPointer(0));
+  next->GetPointData()->AddArray(frozenArray);
+  vtkPointCloudUtilities::GenerateVertexCells(next);
+  return next;
+}
+
+// Mean distance of the points of `set` (at least 2) to their nearest other point.
+double MeanSpacing(vtkPolyData* set)
+{
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(set);
+  locator->BuildLocator();
+  std::vector<double> distances(static_cast<std::size_t>(set->GetNumberOfPoints()));
+  vtkSMPThreadLocalObject<vtkIdList> scratch;
+  vtkSMPTools::For(0, set->GetNumberOfPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkPointCloudUtilities::ComputeNearestOtherDistances(
+        set, locator, scratch.Local(), begin, end, distances.data());
+    });
+  return pcc::Mean(distances);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkIterativeConsolidation::vtkIterativeConsolidation()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkIterativeConsolidation::~vtkIterativeConsolidation()
+{
+  this->SetFrozenArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkIterativeConsolidation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkIterativeConsolidation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* particleOutput = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  particleOutput->Initialize();
+  this->ComputedParticleFraction = 0.0;
+  this->ComputedSupportRadius = 0.0;
+  this->ComputedAverageSpacing = 0.0;
+  this->ComputedTargetSpacing = 0.0;
+  this->NumberOfIterationsRun = 0;
+  this->NumberOfOutlierParticles = 0;
+  this->NumberOfOutlierPoints = 0;
+  this->NumberOfMergedPoints = 0;
+
+  // --- Validate, and P^0: the input's points (double) and point data, Inserted, Iteration.
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  if (n < MinimumNumberOfPoints)
+  {
+    vtkErrorMacro("Consolidation needs at least " << MinimumNumberOfPoints << " input points (got "
+                                                  << n << ").");
+    return 1;
+  }
+  std::string reason;
+  if (!vtkPointCloudUtilities::CheckCoordinates(input->GetPoints(), reason))
+  {
+    vtkErrorMacro("The input points are refused: " << reason);
+    return 1;
+  }
+  if (vtkPointCloudUtilities::GetBoundingBoxDiagonal(input) == 0.0)
+  {
+    vtkErrorMacro("All input points coincide: there is no surface to consolidate.");
+    return 1;
+  }
+  auto points = vtkSmartPointer<vtkPolyData>::New();
+  {
+    vtkNew<vtkPoints> xyz;
+    xyz->SetDataTypeToDouble();
+    xyz->DeepCopy(input->GetPoints());
+    points->SetPoints(xyz);
+    points->GetPointData()->PassData(input->GetPointData());
+    points->GetPointData()->AddArray(Flags("Inserted", n, 0));
+    vtkNew<vtkIntArray> iteration;
+    iteration->SetName("Iteration");
+    iteration->SetNumberOfValues(n);
+    iteration->FillValue(-1);
+    points->GetPointData()->AddArray(iteration);
+    auto frozen = Flags("Frozen", n, 0);
+    if (this->FrozenArrayName && *this->FrozenArrayName)
+    {
+      vtkDataArray* mask = input->GetPointData()->GetArray(this->FrozenArrayName);
+      if (!mask)
+      {
+        vtkErrorMacro(
+          "FrozenArrayName '" << this->FrozenArrayName << "' names no point array of the input.");
+        return 1;
+      }
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        frozen->SetValue(i, mask->GetComponent(i, 0) != 0.0 ? 1 : 0);
+      }
+    }
+    points->GetPointData()->AddArray(frozen);
+    vtkPointCloudUtilities::GenerateVertexCells(points);
+  }
+
+  this->ComputedParticleFraction = this->ParticleFraction > 0.0
+    ? this->ParticleFraction
+    : std::min(0.2, std::max(0.05, 2000.0 / static_cast<double>(n)));
+
+  // Per-pass figures for the field data.
+  std::vector<int> passParticles, passAlive, passOutliers, passRemoved, passInserted, passMerged;
+  std::vector<double> passSeconds;
+  std::vector<std::array<double, NUMBER_OF_STAGES>> stageSeconds;
+
+  StageRunner runner(this);
+  const int passes = this->MaximumNumberOfIterations;
+  // Progress: pass k covers [k, k + 1] / (passes + 1); the final up-sampling the last share.
+  const double share = 1.0 / (passes + 1);
+  vtkSmartPointer<vtkPolyData> particles;
+  double h = this->SupportRadius;
+  double lavg = 0.0;
+  vtkIdType inliers = n;
+  const auto fail = [&](int pass, Stage stage, const std::string& message)
+  {
+    vtkErrorMacro("Pass " << pass << ", " << StageNames[stage] << ": " << message);
+    output->Initialize();
+    particleOutput->Initialize();
+    return 1;
+  };
+
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    const auto passStart = std::chrono::steady_clock::now();
+    std::array<double, NUMBER_OF_STAGES> seconds{};
+    auto clock = std::chrono::steady_clock::now();
+    const auto lap = [&](Stage stage)
+    {
+      const auto now = std::chrono::steady_clock::now();
+      seconds[stage] += std::chrono::duration<double>(now - clock).count();
+      clock = now;
+    };
+    const double base = pass * share;
+    std::string error;
+
+    // 1. Particles.
+    vtkNew<vtkWLOPFilter> wlop;
+    wlop->SetInputData(points);
+    if (pass > 0)
+    {
+      wlop->SetParticlesData(NextParticles(particles, points, pass - 1));
+    }
+    wlop->SetParticleFraction(this->ComputedParticleFraction);
+    wlop->SetRandomSeed(this->RandomSeed);
+    wlop->SetRepulsionMu(this->RepulsionMu);
+    wlop->SetSupportRadius(h);
+    wlop->SetNumberOfIterations(this->WLOPIterations);
+    if (!(error = runner.Run(wlop, base, base + 0.3 * share)).empty())
+    {
+      return fail(pass, WLOP_STAGE, error);
+    }
+    particles = Keep(wlop->GetOutput());
+    if (pass == 0)
+    {
+      h = wlop->GetComputedSupportRadius();
+      lavg = wlop->GetComputedAverageSpacing() > 0.0 ? wlop->GetComputedAverageSpacing() : h / 2;
+      this->ComputedSupportRadius = h;
+      this->ComputedAverageSpacing = lavg;
+    }
+    lap(WLOP_STAGE);
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+
+    // 2. Pass 0: outlier particles.
+    int outliers = 0;
+    if (pass == 0 && this->EnableOutlierRemoval)
+    {
+      vtkNew<vtkMeanShiftOutlierRemoval> removal;
+      removal->SetInputData(particles);
+      if (!(error = runner.Run(removal, base + 0.3 * share, base + 0.35 * share)).empty())
+      {
+        return fail(pass, OUTLIER_STAGE, error);
+      }
+      outliers = static_cast<int>(removal->GetNumberOfRemovedPoints());
+      this->NumberOfOutlierParticles = outliers;
+      particles = Keep(removal->GetOutput());
+      lap(OUTLIER_STAGE);
+    }
+
+    // 3. Oriented normals on all particles.
+    vtkNew<vtkOrientedNormalEstimation> normals;
+    normals->SetInputData(particles);
+    if (!(error = runner.Run(normals, base + 0.35 * share, base + 0.45 * share)).empty())
+    {
+      return fail(pass, NORMAL_STAGE, error);
+    }
+    particles = Keep(normals->GetOutput());
+    lap(NORMAL_STAGE);
+
+    // Pass 0: the simple selection removes from P what is far from the clean surface.
+    int removed = 0;
+    if (pass == 0 && this->EnableOutlierRemoval)
+    {
+      vtkNew<vtkInterpolatoryUpsampling> surface;
+      surface->SetInputData(particles);
+      surface->SetSupportRadius(h);
+      surface->OutputUnionOn();
+      if (!(error = runner.Run(surface, base + 0.45 * share, base + 0.5 * share)).empty())
+      {
+        return fail(pass, UPSAMPLING_STAGE, error);
+      }
+      lap(UPSAMPLING_STAGE);
+      vtkNew<vtkConsolidationSelection> selection;
+      selection->SetModeToRemoveFar();
+      selection->SetInputData(0, points);
+      selection->SetInputData(1, surface->GetOutput());
+      selection->SetRadius(h);
+      if (!(error = runner.Run(selection, base + 0.5 * share, base + 0.55 * share)).empty())
+      {
+        return fail(pass, SELECTION_STAGE, error);
+      }
+      removed = static_cast<int>(selection->GetNumberOfRemovedPoints());
+      this->NumberOfOutlierPoints = removed;
+      points = Keep(selection->GetOutput());
+      lap(SELECTION_STAGE);
+    }
+    if (pass == 0)
+    {
+      inliers = points->GetNumberOfPoints();
+    }
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+
+    // 4. Repulsion of the Alive particles along the APSS.
+    if (this->EnableRepulsion && this->RepulsionIterations > 0)
+    {
+      vtkNew<vtkAPSSRepulsion> repulsion;
+      repulsion->SetInputData(particles);
+      repulsion->SetRepulsionMu(this->RepulsionMu);
+      repulsion->SetSupportRadius(h);
+      repulsion->SetAverageSpacing(lavg);
+      repulsion->SetNumberOfIterations(this->RepulsionIterations);
+      if (!(error = runner.Run(repulsion, base + 0.55 * share, base + 0.85 * share)).empty())
+      {
+        return fail(pass, REPULSION_STAGE, error);
+      }
+      particles = Keep(repulsion->GetOutput());
+      lap(REPULSION_STAGE);
+    }
+
+    // 5. Up-sampling from the Alive particles.
+    vtkNew<vtkInterpolatoryUpsampling> upsampling;
+    upsampling->SetInputData(particles);
+    upsampling->SetSupportRadius(h);
+    upsampling->SetCentersModeToAliveOnly();
+    upsampling->SetIteration(pass);
+    // The particles too: those the repulsion carried into a hole are merged like new points.
+    upsampling->OutputUnionOn();
+    if (!(error = runner.Run(upsampling, base + 0.85 * share, base + 0.95 * share)).empty())
+    {
+      return fail(pass, UPSAMPLING_STAGE, error);
+    }
+    lap(UPSAMPLING_STAGE);
+
+    // 6. Merge into P what lies in its gaps.
+    vtkNew<vtkConsolidationSelection> merge;
+    merge->SetModeToMergeNew();
+    merge->SetInputData(0, points);
+    merge->SetInputData(1, upsampling->GetOutput());
+    merge->SetIteration(pass);
+    merge->SetMinimumMergeDistance(h / 3.0);
+    if (!(error = runner.Run(merge, base + 0.95 * share, base + share)).empty())
+    {
+      return fail(pass, SELECTION_STAGE, error);
+    }
+    const vtkIdType merged = merge->GetNumberOfMergedPoints();
+    this->NumberOfMergedPoints += merged;
+    points = Keep(merge->GetOutput());
+    lap(SELECTION_STAGE);
+
+    vtkDataArray* alive = particles->GetPointData()->GetArray("Alive");
+    int aliveCount = 0;
+    for (vtkIdType i = 0; alive && i < alive->GetNumberOfTuples(); ++i)
+    {
+      aliveCount += alive->GetComponent(i, 0) != 0.0;
+    }
+    passParticles.push_back(static_cast<int>(particles->GetNumberOfPoints()));
+    passAlive.push_back(aliveCount);
+    passOutliers.push_back(outliers);
+    passRemoved.push_back(removed);
+    passInserted.push_back(static_cast<int>(upsampling->GetNumberOfInsertedPoints()));
+    passMerged.push_back(static_cast<int>(merged));
+    passSeconds.push_back(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - passStart).count());
+    stageSeconds.push_back(seconds);
+    this->NumberOfIterationsRun = pass + 1;
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    if (merged == 0 ||
+      static_cast<double>(merged) < this->StopFraction * particles->GetNumberOfPoints())
+    {
+      break;
+    }
+  }
+
+  // --- Outputs.
+  // Automatic: the spacing at which the particles' coverage holds as many points as the cleaned
+  // input (each sqrt(3) refinement round divides the spacing by sqrt(3), so the output ends with
+  // one to three times that many).
+  this->ComputedTargetSpacing = this->TargetSpacing > 0.0 ? this->TargetSpacing
+                                                          : MeanSpacing(particles) *
+      std::sqrt(static_cast<double>(particles->GetNumberOfPoints()) / static_cast<double>(inliers));
+  if (this->OutputMode == CONSOLIDATED)
+  {
+    vtkNew<vtkInterpolatoryUpsampling> refinement;
+    refinement->SetInputData(particles);
+    refinement->SetSupportRadius(h);
+    refinement->SetTargetSpacing(this->ComputedTargetSpacing);
+    refinement->OutputUnionOn();
+    const std::string error = runner.Run(refinement, passes * share, 1.0);
+    if (!error.empty())
+    {
+      return fail(this->NumberOfIterationsRun, UPSAMPLING_STAGE, error);
+    }
+    output->ShallowCopy(refinement->GetOutput());
+  }
+  else
+  {
+    output->ShallowCopy(points);
+  }
+  particleOutput->ShallowCopy(particles);
+
+  const auto addInts = [&](const char* name, const std::vector<int>& values)
+  {
+    vtkNew<vtkIntArray> array;
+    array->SetName(name);
+    array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+    std::copy(values.begin(), values.end(), array->GetPointer(0));
+    output->GetFieldData()->AddArray(array);
+  };
+  addInts("PassParticles", passParticles);
+  addInts("PassAlive", passAlive);
+  addInts("PassOutliersRemoved", passOutliers);
+  addInts("PassPointsRemoved", passRemoved);
+  addInts("PassInserted", passInserted);
+  addInts("PassMerged", passMerged);
+  vtkNew<vtkDoubleArray> secondsArray;
+  secondsArray->SetName("PassSeconds");
+  secondsArray->SetNumberOfValues(static_cast<vtkIdType>(passSeconds.size()));
+  std::copy(passSeconds.begin(), passSeconds.end(), secondsArray->GetPointer(0));
+  output->GetFieldData()->AddArray(secondsArray);
+  vtkNew<vtkDoubleArray> stages;
+  stages->SetName("StageSeconds");
+  stages->SetNumberOfComponents(NUMBER_OF_STAGES);
+  for (int s = 0; s < NUMBER_OF_STAGES; ++s)
+  {
+    stages->SetComponentName(s, StageNames[s]);
+  }
+  for (const auto& row : stageSeconds)
+  {
+    stages->InsertNextTypedTuple(row.data());
+  }
+  output->GetFieldData()->AddArray(stages);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OutputMode: " << this->OutputMode << "\n";
+  os << indent << "ParticleFraction: " << this->ParticleFraction << "\n";
+  os << indent << "RepulsionMu: " << this->RepulsionMu << "\n";
+  os << indent << "SupportRadius: " << this->SupportRadius << "\n";
+  os << indent << "WLOPIterations: " << this->WLOPIterations << "\n";
+  os << indent << "RepulsionIterations: " << this->RepulsionIterations << "\n";
+  os << indent << "EnableOutlierRemoval: " << (this->EnableOutlierRemoval ? "On" : "Off") << "\n";
+  os << indent << "EnableRepulsion: " << (this->EnableRepulsion ? "On" : "Off") << "\n";
+  os << indent << "TargetSpacing: " << this->TargetSpacing << "\n";
+  os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
+  os << indent << "StopFraction: " << this->StopFraction << "\n";
+  os << indent << "FrozenArrayName: " << (this->FrozenArrayName ? this->FrozenArrayName : "(none)")
+     << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "ComputedParticleFraction: " << this->ComputedParticleFraction << "\n";
+  os << indent << "ComputedSupportRadius: " << this->ComputedSupportRadius << "\n";
+  os << indent << "ComputedAverageSpacing: " << this->ComputedAverageSpacing << "\n";
+  os << indent << "ComputedTargetSpacing: " << this->ComputedTargetSpacing << "\n";
+  os << indent << "NumberOfIterationsRun: " << this->NumberOfIterationsRun << "\n";
+  os << indent << "NumberOfOutlierParticles: " << this->NumberOfOutlierParticles << "\n";
+  os << indent << "NumberOfOutlierPoints: " << this->NumberOfOutlierPoints << "\n";
+  os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
+}

@@ -1,0 +1,225 @@
+/**
+ * @class   vtkIterativeConsolidation
+ * @brief   consolidate a raw scan: denoised, outlier-free, uniform, holes filled, with normals
+ *
+ * vtkIterativeConsolidation runs the whole method of Liu, Chan and Wang (2012) as an internal
+ * pipeline of the module's filters (each with SetContainerAlgorithm(this), so abort passes
+ * through), pass after pass (docs/ALGORITHM.md, "The loop"):
+ * 1. particles: pass 0 draws ParticleFraction of the points P and relaxes them by WLOP
+ *    (vtkWLOPFilter); a later pass keeps the particles it has (not Alive: they stay and repel) and
+ *    adds, Alive, one particle per point merged in the previous pass, and relaxes those;
+ * 2. pass 0 only, with EnableOutlierRemoval: the mean-shift outlier test on the particles
+ *    (vtkMeanShiftOutlierRemoval), then every point of P farther than h from the up-sampled clean
+ *    particles leaves P (vtkConsolidationSelection, RemoveFar);
+ * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST);
+ * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion),
+ *    which extrapolates the surface into the regions the scanner missed;
+ * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
+ * 6. merge: every up-sampled point with no point of P within L_pnt/2 joins P
+ *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
+ * It stops when a pass merges fewer than StopFraction x |particles| points, or after
+ * MaximumNumberOfIterations passes.
+ *
+ * Output 0 (OutputMode Consolidated, the default): all final particles up-sampled to
+ * TargetSpacing (0: the mean nearest-neighbour distance of the cleaned input), with Normals,
+ * Inserted (0 for particles, 1 for refined points), Iteration and vertex cells: denoised, uniform,
+ * outlier-free. OutputMode Augmented: P at the end, the input's inliers untouched (their point data
+ * kept) plus the merged points, with Inserted and Iteration (-1 for input points). Output 1: the
+ * final particles with Normals, Alive and Frozen.
+ *
+ * Every length is automatic unless set: h = SupportRadius or WLOP's 2 Lavg of pass 0, used by
+ * every stage of every pass; the computed values and per-pass counts are reported (Get...() and
+ * the field data of output 0: PassParticles, PassAlive, PassOutliersRemoved, PassPointsRemoved,
+ * PassInserted, PassMerged, PassSeconds, and StageSeconds with one component per stage).
+ *
+ * FrozenArrayName names an input point array: points where it is nonzero never move and the
+ * particles drawn from them stay put (the paper's Fig. 12 fix for thin features). ParaView's
+ * Extract Selection with Preserve Topology writes such an array (vtkInsidedness).
+ *
+ * Bad input (fewer than MinimumNumberOfPoints points, a NaN or infinite coordinate, all points at
+ * one place, a FrozenArrayName that names no array) gives an error and empty outputs; an error of
+ * an inner stage stops the run with its message.
+ *
+ * @warning Every stage is threaded with vtkSMPTools and deterministic: the output is the same for
+ * any number of threads.
+ *
+ * @sa vtkWLOPFilter vtkMeanShiftOutlierRemoval vtkOrientedNormalEstimation vtkAPSSRepulsion
+ * vtkInterpolatoryUpsampling vtkConsolidationSelection
+ */
+#ifndef vtkIterativeConsolidation_h
+#define vtkIterativeConsolidation_h
+
+#include "PointCloudConsolidationModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class POINTCLOUDCONSOLIDATION_EXPORT vtkIterativeConsolidation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkIterativeConsolidation* New();
+  vtkTypeMacro(vtkIterativeConsolidation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Fewest input points accepted (the normals and the outlier test use 20 neighbours).
+  static constexpr vtkIdType MinimumNumberOfPoints = 50;
+
+  enum OutputModes
+  {
+    CONSOLIDATED = 0,
+    AUGMENTED = 1
+  };
+
+  ///@{
+  /**
+   * What output 0 holds (see the class description). Default CONSOLIDATED.
+   */
+  vtkSetClampMacro(OutputMode, int, CONSOLIDATED, AUGMENTED);
+  vtkGetMacro(OutputMode, int);
+  void SetOutputModeToConsolidated() { this->SetOutputMode(CONSOLIDATED); }
+  void SetOutputModeToAugmented() { this->SetOutputMode(AUGMENTED); }
+  ///@}
+
+  ///@{
+  /**
+   * Fraction of the input drawn as initial particles; 0 = automatic: 2000 / |P| clamped to
+   * [0.05, 0.2] (the paper's 5 %, 20 % for small clouds). Default 0, range [0, 1].
+   */
+  vtkSetClampMacro(ParticleFraction, double, 0.0, 1.0);
+  vtkGetMacro(ParticleFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Repulsion weight mu of WLOP and of the repulsion operator. Default 0.45, range [0, 0.5).
+   */
+  vtkSetClampMacro(RepulsionMu, double, 0.0, 0.5 - 1e-6);
+  vtkGetMacro(RepulsionMu, double);
+  ///@}
+
+  ///@{
+  /**
+   * Support radius h (world units); 0 = automatic, 2 Lavg of the pass-0 particles. Default 0.
+   */
+  vtkSetClampMacro(SupportRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SupportRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * WLOP iterations per pass (default 20, range [1, 1000]) and repulsion iterations per pass
+   * (default 40, range [0, 10000]; docs/ALGORITHM.md for why 40).
+   */
+  vtkSetClampMacro(WLOPIterations, int, 1, 1000);
+  vtkGetMacro(WLOPIterations, int);
+  vtkSetClampMacro(RepulsionIterations, int, 0, 10000);
+  vtkGetMacro(RepulsionIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Run the mean-shift outlier test and the selection that removes outliers from P in pass 0.
+   * Default on.
+   */
+  vtkSetMacro(EnableOutlierRemoval, vtkTypeBool);
+  vtkGetMacro(EnableOutlierRemoval, vtkTypeBool);
+  vtkBooleanMacro(EnableOutlierRemoval, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Run the repulsion that fills holes (off: the paper's Fig. 2 top row, WLOP and up-sampling
+   * alone). Default on.
+   */
+  vtkSetMacro(EnableRepulsion, vtkTypeBool);
+  vtkGetMacro(EnableRepulsion, vtkTypeBool);
+  vtkBooleanMacro(EnableRepulsion, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Spacing of the consolidated output (world units); 0 = automatic, the mean nearest-neighbour
+   * distance of the cleaned input. Default 0.
+   */
+  vtkSetClampMacro(TargetSpacing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum number of passes (default 10, range [1, 100]) and the stop rule: a pass that merges
+   * fewer than StopFraction x |particles| points is the last (default 0.005, range [0, 1]).
+   */
+  vtkSetClampMacro(MaximumNumberOfIterations, int, 1, 100);
+  vtkGetMacro(MaximumNumberOfIterations, int);
+  vtkSetClampMacro(StopFraction, double, 0.0, 1.0);
+  vtkGetMacro(StopFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Name of an input point array whose nonzero entries mark points that never move (see the
+   * class description). Default none.
+   */
+  vtkSetStringMacro(FrozenArrayName);
+  vtkGetStringMacro(FrozenArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the particle draw. Default 1.
+   */
+  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /**
+   * Results of the last update: the particle fraction, h and Lavg, the target spacing used, the
+   * passes run, the particles and input points removed as outliers, and the points merged.
+   */
+  vtkGetMacro(ComputedParticleFraction, double);
+  vtkGetMacro(ComputedSupportRadius, double);
+  vtkGetMacro(ComputedAverageSpacing, double);
+  vtkGetMacro(ComputedTargetSpacing, double);
+  vtkGetMacro(NumberOfIterationsRun, int);
+  vtkGetMacro(NumberOfOutlierParticles, vtkIdType);
+  vtkGetMacro(NumberOfOutlierPoints, vtkIdType);
+  vtkGetMacro(NumberOfMergedPoints, vtkIdType);
+  ///@}
+
+protected:
+  vtkIterativeConsolidation();
+  ~vtkIterativeConsolidation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  int OutputMode = CONSOLIDATED;
+  double ParticleFraction = 0.0;
+  double RepulsionMu = 0.45;
+  double SupportRadius = 0.0;
+  int WLOPIterations = 20;
+  int RepulsionIterations = 40;
+  vtkTypeBool EnableOutlierRemoval = true;
+  vtkTypeBool EnableRepulsion = true;
+  double TargetSpacing = 0.0;
+  int MaximumNumberOfIterations = 10;
+  double StopFraction = 0.005;
+  char* FrozenArrayName = nullptr;
+  int RandomSeed = 1;
+
+  double ComputedParticleFraction = 0.0;
+  double ComputedSupportRadius = 0.0;
+  double ComputedAverageSpacing = 0.0;
+  double ComputedTargetSpacing = 0.0;
+  int NumberOfIterationsRun = 0;
+  vtkIdType NumberOfOutlierParticles = 0;
+  vtkIdType NumberOfOutlierPoints = 0;
+  vtkIdType NumberOfMergedPoints = 0;
+
+private:
+  vtkIterativeConsolidation(const vtkIterativeConsolidation&) = delete;
+  void operator=(const vtkIterativeConsolidation&) = delete;
+};
+
+#endif

@@ -1,0 +1,472 @@
+#include "vtkOrientedNormalEstimation.h"
+
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointCloudUtilities.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
+
+#include "Kernels/NormalOrientation.h"
+#include "Kernels/PCANormal.h"
+#include "Kernels/Statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkOrientedNormalEstimation);
+
+namespace
+{
+
+// Share of the progress taken by the neighbour search and the PCA; the orientation takes the rest.
+constexpr double PCAProgress = 0.5;
+
+// Blocks of points between two progress reports of the PCA.
+constexpr int ProgressBlocks = 20;
+
+// Factor by which the k-nearest search radius grows until it holds k points.
+constexpr double RadiusGrowth = 1.5;
+
+// Points sampled to choose the starting radius of the k-nearest search.
+constexpr vtkIdType RadiusSamples = 1000;
+
+// Nearest neighbours (besides the point) of the near plane of FitSheet: the level of one-sided
+// projections and the second start of the two-sided search.
+constexpr std::size_t NearNeighbors = 7;
+
+// Per point: the nearest-neighbour row of the graph, the PCA normal, its confidence, whether it
+// is valid, and the point projected onto its sheet.
+struct EstimateNormals
+{
+  const std::vector<double>& Points;
+  vtkIdType NumberOfPoints;
+  vtkStaticPointLocator* Locator;
+  int K;
+  double SearchRadius; // where the k-nearest search starts
+  double Radius;       // of the PCA neighbourhood; 0 = the k nearest
+  pcc::NeighborGraph& Graph;
+  std::vector<double>& Normals;
+  std::vector<float>& Confidence;
+  std::vector<unsigned char>& Valid;
+  std::vector<unsigned char>& TwoSided;
+  std::vector<double>& Projected;
+  vtkAlgorithm* Filter;
+
+  EstimateNormals(const std::vector<double>& points, vtkStaticPointLocator* locator, int k,
+    double searchRadius, double radius, pcc::NeighborGraph& graph, std::vector<double>& normals,
+    std::vector<float>& confidence, std::vector<unsigned char>& valid,
+    std::vector<unsigned char>& twoSided, std::vector<double>& projected, vtkAlgorithm* filter)
+    : Points(points)
+    , NumberOfPoints(static_cast<vtkIdType>(points.size() / 3))
+    , Locator(locator)
+    , K(k)
+    , SearchRadius(searchRadius)
+    , Radius(radius)
+    , Graph(graph)
+    , Normals(normals)
+    , Confidence(confidence)
+    , Valid(valid)
+    , TwoSided(twoSided)
+    , Projected(projected)
+    , Filter(filter)
+  {
+  }
+
+  vtkSMPThreadLocalObject<vtkIdList> Found;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> Neighborhood;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> Near;
+  vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> Candidates;
+  vtkSMPThreadLocal<pcc::SheetScratch> Scratch;
+
+  void Initialize() {}
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    vtkIdList* found = this->Found.Local();
+    std::vector<vtkIdType>& neighborhood = this->Neighborhood.Local();
+    std::vector<vtkIdType>& near = this->Near.Local();
+    std::vector<std::pair<double, vtkIdType>>& candidates = this->Candidates.Local();
+    pcc::SheetScratch& scratch = this->Scratch.Local();
+    const double* xyz = this->Points.data();
+    const std::size_t k = static_cast<std::size_t>(this->K);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      if (vtkPointCloudUtilities::IsDesignatedThread())
+      {
+        this->Filter->CheckAbort();
+      }
+      if (this->Filter->GetAbortOutput())
+      {
+        return;
+      }
+      const double* x = xyz + 3 * i;
+      // The exact k nearest other points, ties to the lower id, from a radius query grown until it
+      // holds them (vtkStaticPointLocator::FindClosestNPoints is ten times slower on scans). The
+      // result does not depend on the starting radius, only the time does.
+      double radius = this->SearchRadius;
+      for (;;)
+      {
+        this->Locator->FindPointsWithinRadius(radius, x, found);
+        if (found->GetNumberOfIds() > this->K || found->GetNumberOfIds() == this->NumberOfPoints)
+        {
+          break;
+        }
+        radius *= RadiusGrowth;
+      }
+      candidates.clear();
+      for (vtkIdType n = 0; n < found->GetNumberOfIds(); ++n)
+      {
+        const vtkIdType id = found->GetId(n);
+        if (id != i)
+        {
+          const double* p = xyz + 3 * id;
+          const double d[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+          candidates.emplace_back(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], id);
+        }
+      }
+      const std::size_t written = std::min(candidates.size(), k);
+      if (written < candidates.size())
+      {
+        std::nth_element(candidates.begin(), candidates.begin() + written, candidates.end());
+      }
+      std::sort(candidates.begin(), candidates.begin() + written);
+      std::uint32_t* row = this->Graph.Ids.data() + static_cast<std::size_t>(i) * k;
+      for (std::size_t n = 0; n < written; ++n)
+      {
+        row[n] = static_cast<std::uint32_t>(candidates[n].second);
+      }
+      std::fill(row + written, row + k, pcc::NeighborGraph::NoNeighbor);
+
+      neighborhood.clear();
+      if (this->Radius > 0.0)
+      {
+        this->Locator->FindPointsWithinRadius(this->Radius, x, found);
+        neighborhood.assign(found->begin(), found->end());
+      }
+      else
+      {
+        neighborhood.push_back(i);
+        neighborhood.insert(neighborhood.end(), row, row + written);
+      }
+      const pcc::PCANormalResult pca =
+        pcc::PCANormal(xyz, neighborhood.data(), neighborhood.size());
+      double* normal = this->Normals.data() + 3 * i;
+      double* projected = this->Projected.data() + 3 * i;
+      this->Valid[i] = pca.IsValid() ? 1 : 0;
+      this->TwoSided[i] = 0;
+      if (pca.IsValid())
+      {
+        // The point and its nearest neighbours: on its own sheet where the sheets are resolved.
+        near.assign(1, i);
+        near.insert(near.end(), row, row + std::min<std::size_t>(written, NearNeighbors));
+        const pcc::PCANormalResult nearPCA = pcc::PCANormal(xyz, near.data(), near.size());
+        const pcc::SheetFitResult sheet =
+          pcc::FitSheet(xyz, neighborhood.data(), neighborhood.size(), pca, x, scratch, &nearPCA);
+        std::copy_n(sheet.Normal, 3, normal);
+        std::copy_n(sheet.Projection, 3, projected);
+        this->Confidence[i] = static_cast<float>(sheet.Confidence);
+        this->TwoSided[i] = sheet.TwoSided ? 1 : 0;
+      }
+      else
+      {
+        std::fill_n(normal, 3, 0.0);
+        std::copy_n(x, 3, projected);
+        this->Confidence[i] = 0.0f;
+      }
+    }
+  }
+
+  void Reduce() {}
+};
+
+// Where the k-nearest searches start: 1.25 x the median distance to the k-th nearest point over a
+// fixed sample of the points (a pure function of the input), so that most points need a single
+// query; a thousandth of the bounding-box diagonal when that is 0 (the sample sits on
+// duplicates).
+double StartingRadius(vtkPointSet* input, vtkStaticPointLocator* locator, int k)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  const vtkIdType samples = std::min(n, RadiusSamples);
+  std::vector<double> distances;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType s = 0; s < samples; ++s)
+  {
+    double x[3];
+    double y[3];
+    input->GetPoint(s * n / samples, x);
+    locator->FindClosestNPoints(k + 1, x, ids);
+    input->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), y);
+    distances.push_back(std::sqrt(vtkMath::Distance2BetweenPoints(x, y)));
+  }
+  const double median = pcc::Median(distances);
+  return median > 0.0 ? 1.25 * median
+                      : 1e-3 * vtkPointCloudUtilities::GetBoundingBoxDiagonal(input);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+const char* vtkOrientedNormalEstimation::GetOrientationModeName(int mode)
+{
+  switch (mode)
+  {
+    case MINIMUM_SPANNING_TREE:
+      return "mst";
+    case VIEWPOINT:
+      return "viewpoint";
+    case UNORIENTED:
+      return "none";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkOrientedNormalEstimation::SetOrientationModeByName(const char* name)
+{
+  if (!name)
+  {
+    return false;
+  }
+  for (int mode = MINIMUM_SPANNING_TREE; mode <= UNORIENTED; ++mode)
+  {
+    if (std::strcmp(name, GetOrientationModeName(mode)) == 0)
+    {
+      this->SetOrientationMode(mode);
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+int vtkOrientedNormalEstimation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkOrientedNormalEstimation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  this->ComputedNumberOfNeighbors = 0;
+  this->NumberOfDegeneratePoints = 0;
+  this->NumberOfTwoSidedPoints = 0;
+  this->NumberOfComponents = 0;
+  this->NumberOfOpenComponents = 0;
+
+  // --- Validate the input.
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  if (n < 3)
+  {
+    vtkErrorMacro("Normal estimation needs at least 3 points (got " << n << ").");
+    return 1;
+  }
+  if (static_cast<std::size_t>(n) > pcc::NeighborGraph::MaximumNumberOfPoints)
+  {
+    vtkErrorMacro("Too many points (" << n << "): the neighbour graph indexes at most "
+                                      << pcc::NeighborGraph::MaximumNumberOfPoints << ".");
+    return 1;
+  }
+  std::string reason;
+  if (!vtkPointCloudUtilities::CheckCoordinates(input->GetPoints(), reason))
+  {
+    vtkErrorMacro("The input points are refused: " << reason);
+    return 1;
+  }
+  // Before any neighbour search: on a single location every query sorts all points.
+  if (vtkPointCloudUtilities::GetBoundingBoxDiagonal(input) == 0.0)
+  {
+    vtkErrorMacro("All input points coincide: they have no normal.");
+    return 1;
+  }
+
+  std::vector<double> points(3 * static_cast<std::size_t>(n));
+  vtkPoints* inputPoints = input->GetPoints();
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        inputPoints->GetPoint(i, &points[3 * i]);
+      }
+    });
+
+  // --- Neighbours, PCA normals, projections.
+  const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
+  this->ComputedNumberOfNeighbors = k;
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(input);
+  locator->BuildLocator();
+
+  pcc::NeighborGraph graph;
+  graph.NumberOfPoints = static_cast<std::size_t>(n);
+  graph.K = k;
+  graph.Ids.resize(static_cast<std::size_t>(n) * k);
+  std::vector<double> normals(3 * static_cast<std::size_t>(n));
+  std::vector<float> confidence(static_cast<std::size_t>(n));
+  std::vector<unsigned char> valid(static_cast<std::size_t>(n));
+  std::vector<unsigned char> twoSided(static_cast<std::size_t>(n));
+  std::vector<double> projected(3 * static_cast<std::size_t>(n));
+  this->UpdateProgress(0.0);
+  EstimateNormals estimate(points, locator, k, StartingRadius(input, locator, k), this->Radius,
+    graph, normals, confidence, valid, twoSided, projected, this);
+  // In blocks, for the progress; each point is computed on its own, so the blocks change nothing.
+  for (int block = 0; block < ProgressBlocks; ++block)
+  {
+    vtkSMPTools::For(n * block / ProgressBlocks, n * (block + 1) / ProgressBlocks, estimate);
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    this->UpdateProgress(PCAProgress * (block + 1) / ProgressBlocks);
+  }
+  vtkIdType numberValid = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    numberValid += valid[i];
+    this->NumberOfTwoSidedPoints += twoSided[i];
+  }
+  this->NumberOfDegeneratePoints = n - numberValid;
+  if (numberValid == 0)
+  {
+    vtkErrorMacro("No neighbourhood has a normal: the points are collinear or coincident"
+      << (this->Radius > 0.0 ? ", or Radius holds fewer than 3 of them." : "."));
+    this->NumberOfTwoSidedPoints = 0;
+    return 1;
+  }
+
+  // --- Orientation.
+  if (this->OrientationMode == MINIMUM_SPANNING_TREE)
+  {
+    const pcc::OrientationSummary summary = pcc::OrientNormals(
+      projected.data(), normals.data(), valid.data(), graph, pcc::OrientationRule::Reflected,
+      [this](double fraction)
+      {
+        this->UpdateProgress(PCAProgress + (0.95 - PCAProgress) * fraction);
+        return !this->CheckAbort();
+      },
+      confidence.data());
+    if (!summary.Completed || this->CheckAbort())
+    {
+      return 1;
+    }
+    this->NumberOfComponents = static_cast<vtkIdType>(summary.NumberOfComponents);
+    this->NumberOfOpenComponents = static_cast<vtkIdType>(summary.NumberOfOpenComponents);
+  }
+  else if (this->OrientationMode == VIEWPOINT)
+  {
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          double* normal = &normals[3 * i];
+          const double* p = &points[3 * i];
+          double facing = 0.0;
+          for (int c = 0; c < 3; ++c)
+          {
+            facing += normal[c] * (this->Viewpoint[c] - p[c]);
+          }
+          if (facing < 0.0)
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              normal[c] = -normal[c];
+            }
+          }
+        }
+      });
+  }
+
+  // --- Output: points without a normal of their own take their nearest valid neighbour's.
+  vtkNew<vtkFloatArray> normalArray;
+  normalArray->SetName("Normals");
+  normalArray->SetNumberOfComponents(3);
+  normalArray->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> confidenceArray;
+  confidenceArray->SetName("NormalConfidence");
+  confidenceArray->SetNumberOfValues(n);
+  std::copy(confidence.begin(), confidence.end(), confidenceArray->GetPointer(0));
+  const double sign = this->FlipNormals ? -1.0 : 1.0;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      float* out = normalArray->GetPointer(0);
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double* source = valid[i] ? &normals[3 * i] : nullptr;
+        const std::uint32_t* row = graph.Ids.data() + static_cast<std::size_t>(i) * k;
+        for (int s = 0; s < k && !source; ++s)
+        {
+          if (row[s] != pcc::NeighborGraph::NoNeighbor && valid[row[s]])
+          {
+            source = &normals[3 * static_cast<std::size_t>(row[s])];
+          }
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          out[3 * i + c] = source ? static_cast<float>(sign * source[c]) : 0.0f;
+        }
+      }
+    });
+
+  if (vtkPolyData* polyData = vtkPolyData::SafeDownCast(input))
+  {
+    output->ShallowCopy(polyData);
+    if (polyData->GetNumberOfCells() == 0)
+    {
+      vtkPointCloudUtilities::GenerateVertexCells(output);
+    }
+  }
+  else
+  {
+    output->SetPoints(input->GetPoints());
+    output->GetPointData()->PassData(input->GetPointData());
+    vtkPointCloudUtilities::GenerateVertexCells(output);
+  }
+  // AddArray replaces an array of the same name; SetActiveNormals, unlike SetNormals, keeps the
+  // array that was active before (under another name) in the point data.
+  output->GetPointData()->AddArray(normalArray);
+  output->GetPointData()->SetActiveNormals("Normals");
+  output->GetPointData()->AddArray(confidenceArray);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkOrientedNormalEstimation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "OrientationMode: " << GetOrientationModeName(this->OrientationMode) << "\n";
+  os << indent << "Viewpoint: (" << this->Viewpoint[0] << ", " << this->Viewpoint[1] << ", "
+     << this->Viewpoint[2] << ")\n";
+  os << indent << "FlipNormals: " << (this->FlipNormals ? "On" : "Off") << "\n";
+  os << indent << "ComputedNumberOfNeighbors: " << this->ComputedNumberOfNeighbors << "\n";
+  os << indent << "NumberOfDegeneratePoints: " << this->NumberOfDegeneratePoints << "\n";
+  os << indent << "NumberOfTwoSidedPoints: " << this->NumberOfTwoSidedPoints << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "NumberOfOpenComponents: " << this->NumberOfOpenComponents << "\n";
+}
