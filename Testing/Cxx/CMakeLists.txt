@@ -12,6 +12,7 @@ set(pcc_tests
   TestConsolidationSelection
   TestDepthRaster
   TestInterpolatoryUpsampling
+  TestIterativeConsolidation
   TestMeanShiftOutlierRemoval
   TestOrientedNormalEstimation
   TestPCANormal
@@ -24,12 +25,17 @@ set(pcc_tests
   TestVirtualScanner
   TestWLOPFilter)
 foreach (test IN LISTS pcc_tests)
+  # Generous, but a quadratic path on the 200k-duplicate cases would exceed it; the composite
+  # runs the whole method on 200k-point scans (about a minute in Release, several under ASan).
+  set(timeout 120)
+  if (test STREQUAL "TestIterativeConsolidation")
+    set(timeout 900)
+  endif ()
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE pcc_test_main)
   target_compile_definitions(${test} PRIVATE "PCC_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
   gtest_discover_tests(${test} DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "PCC_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-    # Generous, but a quadratic path on the 200k-duplicate cases would exceed it.
-    TIMEOUT 120)
+    TIMEOUT ${timeout})
 endforeach ()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output")
