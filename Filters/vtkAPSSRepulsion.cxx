@@ -31,90 +31,6 @@
 
 vtkStandardNewMacro(vtkAPSSRepulsion);
 
-namespace
-{
-
-// Coordinates of a point set as xyz triples in double.
-std::vector<double> Coordinates(vtkPoints* points)
-{
-  const vtkIdType n = points->GetNumberOfPoints();
-  std::vector<double> xyz(3 * static_cast<std::size_t>(n));
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        points->GetPoint(i, &xyz[3 * i]);
-      }
-    });
-  return xyz;
-}
-
-// A point set over `xyz` (shared, not copied) for the locator.
-vtkSmartPointer<vtkPolyData> WrapCoordinates(std::vector<double>& xyz)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetNumberOfComponents(3);
-  array->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
-  vtkNew<vtkPoints> points;
-  points->SetData(array);
-  auto set = vtkSmartPointer<vtkPolyData>::New();
-  set->SetPoints(points);
-  return set;
-}
-
-// Nonzero entries of a one-component array as 0/1 (missing array: `missing`).
-std::vector<unsigned char> Flags(vtkDataArray* array, vtkIdType n, unsigned char missing)
-{
-  std::vector<unsigned char> flags(static_cast<std::size_t>(n), missing);
-  if (array)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      flags[i] = array->GetComponent(i, 0) != 0.0 ? 1 : 0;
-    }
-  }
-  return flags;
-}
-
-// Mean over the particles of the mean distance to their k nearest other particles.
-double MeasureAverageSpacing(std::vector<double>& particles, int k)
-{
-  const vtkIdType n = static_cast<vtkIdType>(particles.size() / 3);
-  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(set);
-  locator->BuildLocator();
-  std::vector<double> spacing(static_cast<std::size_t>(n));
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkIdList* ids = localIds.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const double* x = &particles[3 * i];
-        locator->FindClosestNPoints(k + 1, x, ids);
-        // Sorted by distance; the particle itself is among them unless k + 1 duplicates are.
-        double sum = 0.0;
-        int used = 0;
-        for (vtkIdType m = 0; m < ids->GetNumberOfIds() && used < k; ++m)
-        {
-          const vtkIdType q = ids->GetId(m);
-          if (q != i)
-          {
-            sum += std::sqrt(pcc::detail::Distance2(x, &particles[3 * q]));
-            ++used;
-          }
-        }
-        spacing[i] = used > 0 ? sum / used : 0.0;
-      }
-    });
-  return pcc::Mean(spacing);
-}
-
-} // namespace
-
 //------------------------------------------------------------------------------
 int vtkAPSSRepulsion::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -182,7 +98,7 @@ int vtkAPSSRepulsion::RequestData(
       return 1;
     }
   }
-  std::vector<double> particles = Coordinates(input->GetPoints());
+  std::vector<double> particles = vtkPointCloudUtilities::GetCoordinates(input->GetPoints());
   // The normals, made unit (the fit assumes it); a zero or non-finite one has no direction.
   std::vector<double> normals(3 * static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
@@ -200,14 +116,14 @@ int vtkAPSSRepulsion::RequestData(
       m[c] /= norm;
     }
   }
-  const std::vector<unsigned char> alive = Flags(aliveArray, n, 1);
-  const std::vector<unsigned char> frozen = Flags(frozenArray, n, 0);
+  const std::vector<unsigned char> alive = vtkPointCloudUtilities::GetFlags(aliveArray, n, 1);
+  const std::vector<unsigned char> frozen = vtkPointCloudUtilities::GetFlags(frozenArray, n, 0);
 
   // --- Lavg and the support radius.
   double averageSpacing = this->AverageSpacing;
   if (averageSpacing == 0.0)
   {
-    averageSpacing = MeasureAverageSpacing(
+    averageSpacing = vtkPointCloudUtilities::ComputeAverageSpacing(
       particles, static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, n - 1)));
     if (!(averageSpacing > 0.0))
     {
@@ -243,7 +159,7 @@ int vtkAPSSRepulsion::RequestData(
   // Kernels/Repulsion.h for why it must not follow them).
   std::vector<double> surface = particles;
   const std::vector<double> surfaceNormals = normals;
-  vtkSmartPointer<vtkPolyData> surfaceSet = WrapCoordinates(surface);
+  vtkSmartPointer<vtkPolyData> surfaceSet = vtkPointCloudUtilities::WrapCoordinates(surface);
   vtkNew<vtkStaticPointLocator> surfaceLocator;
   surfaceLocator->SetDataSet(surfaceSet);
   surfaceLocator->BuildLocator();
@@ -254,7 +170,7 @@ int vtkAPSSRepulsion::RequestData(
   this->UpdateProgress(0.0);
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
-    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
+    vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(particles);
     vtkNew<vtkStaticPointLocator> locator;
     locator->SetDataSet(set);
     locator->BuildLocator();

@@ -65,19 +65,6 @@ struct Proposal
   double Nearest;
 };
 
-// A point set over `xyz` (shared, not copied) for the locator.
-vtkSmartPointer<vtkPolyData> WrapCoordinates(std::vector<double>& xyz)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetNumberOfComponents(3);
-  array->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
-  vtkNew<vtkPoints> points;
-  points->SetData(array);
-  auto set = vtkSmartPointer<vtkPolyData>::New();
-  set->SetPoints(points);
-  return set;
-}
-
 vtkSmartPointer<vtkStaticPointLocator> BuildLocator(vtkPolyData* set)
 {
   auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
@@ -97,98 +84,6 @@ double Distance2(const double* a, const double* b)
 Eigen::Vector3d Vector(const double* x)
 {
   return Eigen::Vector3d(x[0], x[1], x[2]);
-}
-
-// The `count` nearest points of `x`, as (squared distance, id) sorted by that pair (so ties go
-// to the smaller id and the set is unique), in `nearest`. vtkStaticPointLocator's
-// FindClosestNPoints is several times slower than a radius query, so a ball of `radius` is tried
-// first, doubled up to 4 times while it holds fewer than `count` points; FindClosestNPoints only
-// when that fails (or radius is 0). The path taken depends only on x and radius, never on threads.
-void FindNearest(vtkStaticPointLocator* locator, const std::vector<double>& xyz, const double* x,
-  int count, double radius, vtkIdList* ids, std::vector<std::pair<double, vtkIdType>>& nearest)
-{
-  bool found = false;
-  for (int attempt = 0; attempt < 5 && radius > 0.0 && !found; ++attempt, radius *= 2.0)
-  {
-    locator->FindPointsWithinRadius(radius, x, ids);
-    found = ids->GetNumberOfIds() >= count;
-  }
-  if (!found)
-  {
-    locator->FindClosestNPoints(count, x, ids);
-  }
-  const vtkIdType size = ids->GetNumberOfIds();
-  nearest.resize(static_cast<std::size_t>(size));
-  for (vtkIdType m = 0; m < size; ++m)
-  {
-    const vtkIdType q = ids->GetId(m);
-    nearest[m] = { Distance2(x, &xyz[3 * q]), q };
-  }
-  const auto last = nearest.begin() + std::min<vtkIdType>(count, size);
-  std::partial_sort(nearest.begin(), last, nearest.end());
-  nearest.erase(last, nearest.end());
-}
-
-// A first search radius for the `count` nearest points of the points `ids` (into xyz): 1.25 x the
-// median, over at most 64 of them evenly spread in id order, of the distance to their count-th
-// nearest point.
-double SampleSearchRadius(vtkStaticPointLocator* locator, const std::vector<double>& xyz,
-  const std::vector<vtkIdType>& points, int count, vtkIdList* ids)
-{
-  if (points.empty())
-  {
-    return 0.0;
-  }
-  const std::size_t step = std::max<std::size_t>(1, points.size() / 64);
-  std::vector<double> radii;
-  for (std::size_t i = 0; i < points.size(); i += step)
-  {
-    const double* x = &xyz[3 * points[i]];
-    locator->FindClosestNPoints(count, x, ids);
-    double r2 = 0.0;
-    for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
-    {
-      r2 = std::max(r2, Distance2(x, &xyz[3 * ids->GetId(m)]));
-    }
-    radii.push_back(std::sqrt(r2));
-  }
-  return 1.25 * pcc::Median(radii);
-}
-
-// Mean over the points of their mean distance to their k nearest other points.
-double AverageSpacing(const std::vector<double>& xyz, vtkStaticPointLocator* locator, int k)
-{
-  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  std::vector<vtkIdType> all(static_cast<std::size_t>(n));
-  std::iota(all.begin(), all.end(), vtkIdType(0));
-  vtkNew<vtkIdList> sampleIds;
-  const double radius = SampleSearchRadius(locator, xyz, all, k + 1, sampleIds);
-  std::vector<double> spacing(static_cast<std::size_t>(n));
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
-  vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> localNearest;
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkIdList* ids = localIds.Local();
-      auto& nearest = localNearest.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        FindNearest(locator, xyz, &xyz[3 * i], k + 1, radius, ids, nearest);
-        // The point itself is among them unless k + 1 duplicates are.
-        double sum = 0.0;
-        int used = 0;
-        for (std::size_t m = 0; m < nearest.size() && used < k; ++m)
-        {
-          if (nearest[m].second != i)
-          {
-            sum += std::sqrt(nearest[m].first);
-            ++used;
-          }
-        }
-        spacing[i] = used > 0 ? sum / used : 0.0;
-      }
-    });
-  return pcc::Mean(spacing);
 }
 
 } // namespace
@@ -277,11 +172,9 @@ int vtkInterpolatoryUpsampling::RequestData(
   double h = this->SupportRadius;
   if (h == 0.0)
   {
-    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
-    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
     const int k =
       static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, numberOfParticles - 1));
-    h = 2.0 * AverageSpacing(xyz, locator, k);
+    h = 2.0 * vtkPointCloudUtilities::ComputeAverageSpacing(xyz, k);
     if (!(h > 0.0))
     {
       vtkErrorMacro("The particles' average spacing, and so the support radius, is 0.");
@@ -317,11 +210,12 @@ int vtkInterpolatoryUpsampling::RequestData(
     }
   }
   {
-    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+    vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
     vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
     vtkNew<vtkIdList> ids;
-    searchRadii.assign(
-      centres.size(), SampleSearchRadius(locator, xyz, centres, this->NumberOfNeighbors + 1, ids));
+    searchRadii.assign(centres.size(),
+      vtkPointCloudUtilities::SampleSearchRadius(
+        locator, xyz, centres, this->NumberOfNeighbors + 1, ids));
   }
 
   // --- Rounds.
@@ -343,7 +237,7 @@ int vtkInterpolatoryUpsampling::RequestData(
   this->UpdateProgress(0.0);
   for (int round = 0; round < this->MaximumNumberOfRounds && !centres.empty() && !capped; ++round)
   {
-    vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+    vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
     vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
 
     // Proposals of every centre, from the points of the previous rounds only, in slots
@@ -377,7 +271,8 @@ int vtkInterpolatoryUpsampling::RequestData(
             const vtkIdType c = centres[i];
             const double* x = &xyz[3 * c];
             const double* n = &normals[3 * c];
-            FindNearest(locator, xyz, x, slots + 1, searchRadii[i], ids, scratch.Nearest);
+            vtkPointCloudUtilities::FindNearestPoints(
+              locator, xyz, x, slots + 1, searchRadii[i], ids, scratch.Nearest);
             scratch.Ids.clear();
             for (const auto& q : scratch.Nearest)
             {
@@ -474,7 +369,7 @@ int vtkInterpolatoryUpsampling::RequestData(
 
     // Conflicts: pairs (r, e) of proposals closer than the minimum spacing with e ranked before
     // r. Found in parallel, then sorted, so their order is unique too.
-    vtkSmartPointer<vtkPolyData> rankedSet = WrapCoordinates(ranked);
+    vtkSmartPointer<vtkPolyData> rankedSet = vtkPointCloudUtilities::WrapCoordinates(ranked);
     vtkSmartPointer<vtkStaticPointLocator> rankedLocator = BuildLocator(rankedSet);
     for (auto& conflicts : localConflicts)
     {

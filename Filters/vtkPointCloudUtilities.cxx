@@ -2,16 +2,23 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
+
+#include "Kernels/Statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -155,6 +162,146 @@ void vtkPointCloudUtilities::ComputeNearestOtherDistances(vtkPointSet* points,
     }
     distances[i] = std::sqrt(best2);
   }
+}
+
+std::vector<double> vtkPointCloudUtilities::GetCoordinates(vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::vector<double> xyz(3 * static_cast<std::size_t>(n));
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        points->GetPoint(i, &xyz[3 * i]);
+      }
+    });
+  return xyz;
+}
+
+vtkSmartPointer<vtkPolyData> vtkPointCloudUtilities::WrapCoordinates(std::vector<double>& xyz)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetNumberOfComponents(3);
+  array->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
+  vtkNew<vtkPoints> points;
+  points->SetData(array);
+  auto set = vtkSmartPointer<vtkPolyData>::New();
+  set->SetPoints(points);
+  return set;
+}
+
+std::vector<unsigned char> vtkPointCloudUtilities::GetFlags(
+  vtkDataArray* array, vtkIdType n, unsigned char missing)
+{
+  std::vector<unsigned char> flags(static_cast<std::size_t>(n), missing);
+  if (array)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      flags[i] = array->GetComponent(i, 0) != 0.0 ? 1 : 0;
+    }
+  }
+  return flags;
+}
+
+namespace
+{
+double Distance2(const double* a, const double* b)
+{
+  const double dx = a[0] - b[0];
+  const double dy = a[1] - b[1];
+  const double dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+} // namespace
+
+void vtkPointCloudUtilities::FindNearestPoints(vtkStaticPointLocator* locator,
+  const std::vector<double>& xyz, const double* x, int count, double radius, vtkIdList* ids,
+  std::vector<std::pair<double, vtkIdType>>& nearest)
+{
+  bool found = false;
+  for (int attempt = 0; attempt < 5 && radius > 0.0 && !found; ++attempt, radius *= 2.0)
+  {
+    locator->FindPointsWithinRadius(radius, x, ids);
+    found = ids->GetNumberOfIds() >= count;
+  }
+  if (!found)
+  {
+    locator->FindClosestNPoints(count, x, ids);
+  }
+  const vtkIdType size = ids->GetNumberOfIds();
+  nearest.resize(static_cast<std::size_t>(size));
+  for (vtkIdType m = 0; m < size; ++m)
+  {
+    const vtkIdType q = ids->GetId(m);
+    nearest[m] = { Distance2(x, &xyz[3 * q]), q };
+  }
+  const auto last = nearest.begin() + std::min<vtkIdType>(count, size);
+  std::partial_sort(nearest.begin(), last, nearest.end());
+  nearest.erase(last, nearest.end());
+}
+
+double vtkPointCloudUtilities::SampleSearchRadius(vtkStaticPointLocator* locator,
+  const std::vector<double>& xyz, const std::vector<vtkIdType>& points, int count, vtkIdList* ids)
+{
+  if (points.empty())
+  {
+    return 0.0;
+  }
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 64);
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < points.size(); i += step)
+  {
+    const double* x = &xyz[3 * points[i]];
+    locator->FindClosestNPoints(count, x, ids);
+    double r2 = 0.0;
+    for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
+    {
+      r2 = std::max(r2, Distance2(x, &xyz[3 * ids->GetId(m)]));
+    }
+    radii.push_back(std::sqrt(r2));
+  }
+  return 1.25 * pcc::Median(radii);
+}
+
+double vtkPointCloudUtilities::ComputeAverageSpacing(std::vector<double>& xyz, int k)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(set);
+  locator->BuildLocator();
+  std::vector<vtkIdType> all(static_cast<std::size_t>(n));
+  std::iota(all.begin(), all.end(), vtkIdType(0));
+  vtkNew<vtkIdList> sampleIds;
+  const double radius = SampleSearchRadius(locator, xyz, all, k + 1, sampleIds);
+  std::vector<double> spacing(static_cast<std::size_t>(n));
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> localNearest;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = localIds.Local();
+      auto& nearest = localNearest.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        FindNearestPoints(locator, xyz, &xyz[3 * i], k + 1, radius, ids, nearest);
+        // The point itself is among them unless k + 1 duplicates are.
+        double sum = 0.0;
+        int used = 0;
+        for (std::size_t m = 0; m < nearest.size() && used < k; ++m)
+        {
+          if (nearest[m].second != i)
+          {
+            sum += std::sqrt(nearest[m].first);
+            ++used;
+          }
+        }
+        spacing[i] = used > 0 ? sum / used : 0.0;
+      }
+    });
+  return pcc::Mean(spacing);
 }
 
 bool vtkPointCloudUtilities::IsDesignatedThread()

@@ -14,8 +14,13 @@
 #include "PointCloudConsolidationModule.h" // For export macro
 #include "vtkObject.h"
 
-#include <string> // For std::string
+#include "vtkSmartPointer.h" // For the wrapped coordinates
 
+#include <string>  // For std::string
+#include <utility> // For std::pair
+#include <vector>  // For coordinate arrays
+
+class vtkDataArray;
 class vtkDataSet;
 class vtkIdList;
 class vtkPointSet;
@@ -71,6 +76,49 @@ public:
    */
   static void ComputeNearestOtherDistances(vtkPointSet* points, vtkStaticPointLocator* locator,
     vtkIdList* scratch, vtkIdType begin, vtkIdType end, double* distances);
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * The filters' shared glue between VTK data and the kernels' plain arrays:
+   * GetCoordinates copies the points as xyz triples in double (threaded); WrapCoordinates makes a
+   * point set over `xyz` (shared, not copied: keep `xyz` alive and unchanged while it is used)
+   * for a locator; GetFlags reads the nonzero entries of a one-component array as 0/1 (`missing`
+   * for every point when there is no array).
+   */
+  static std::vector<double> GetCoordinates(vtkPoints* points);
+  static vtkSmartPointer<vtkPolyData> WrapCoordinates(std::vector<double>& xyz);
+  static std::vector<unsigned char> GetFlags(
+    vtkDataArray* array, vtkIdType n, unsigned char missing);
+  ///@}
+
+  /**
+   * The `count` nearest points of `x` among the xyz triples `xyz` (which `locator` is built on),
+   * as (squared distance, id) sorted by that pair (ties go to the smaller id, so the set is
+   * unique), in `nearest`. vtkStaticPointLocator::FindClosestNPoints is several times slower
+   * than a radius query (34.5 us against 3.3 us per query measured on our scans), so a ball of
+   * `radius` is tried first, doubled up to 4 times while it holds fewer than `count` points, and
+   * FindClosestNPoints only when that fails (or radius is 0). The path taken depends only on x and
+   * radius, never on threads. `ids` is the caller's (thread-local) scratch list.
+   */
+  static void FindNearestPoints(vtkStaticPointLocator* locator, const std::vector<double>& xyz,
+    const double* x, int count, double radius, vtkIdList* ids,
+    std::vector<std::pair<double, vtkIdType>>& nearest);
+
+  /**
+   * A first search radius for FindNearestPoints: 1.25 x the median, over at most 64 of `points`
+   * (ids into `xyz`) evenly spread in id order, of the distance to their count-th nearest point.
+   * 0 when `points` is empty.
+   */
+  static double SampleSearchRadius(vtkStaticPointLocator* locator, const std::vector<double>& xyz,
+    const std::vector<vtkIdType>& points, int count, vtkIdList* ids);
+
+  /**
+   * Lavg: the mean over the points `xyz` (at least 2) of their mean distance to their k nearest
+   * other points (the paper's average spacing, k = 20). Threaded, the same for any thread count.
+   */
+  static double ComputeAverageSpacing(std::vector<double>& xyz, int k);
+#endif
 
   /**
    * Select the STDThread SMP backend (unless VTK_SMP_BACKEND_IN_USE names another one) and use

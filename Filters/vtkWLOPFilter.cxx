@@ -37,49 +37,6 @@ namespace
 // Random stream of the particle draw.
 constexpr std::uint64_t DrawStream = 1;
 
-// Coordinates of a point set as xyz triples in double.
-std::vector<double> Coordinates(vtkPoints* points)
-{
-  const vtkIdType n = points->GetNumberOfPoints();
-  std::vector<double> xyz(3 * static_cast<std::size_t>(n));
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        points->GetPoint(i, &xyz[3 * i]);
-      }
-    });
-  return xyz;
-}
-
-// A point set over `xyz` (shared, not copied) for the locator.
-vtkSmartPointer<vtkPolyData> WrapCoordinates(std::vector<double>& xyz)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetNumberOfComponents(3);
-  array->SetArray(xyz.data(), static_cast<vtkIdType>(xyz.size()), 1);
-  vtkNew<vtkPoints> points;
-  points->SetData(array);
-  auto set = vtkSmartPointer<vtkPolyData>::New();
-  set->SetPoints(points);
-  return set;
-}
-
-// Nonzero entries of a one-component array as 0/1 (missing array: `missing`).
-std::vector<unsigned char> Flags(vtkDataArray* array, vtkIdType n, unsigned char missing)
-{
-  std::vector<unsigned char> flags(static_cast<std::size_t>(n), missing);
-  if (array)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      flags[i] = array->GetComponent(i, 0) != 0.0 ? 1 : 0;
-    }
-  }
-  return flags;
-}
-
 // The `count` ids of [0, n) with the smallest keys E_i x weight(i), E_i = -log(U_i) standard
 // exponential draws of the counter-based stream, in increasing id order: a random draw without
 // replacement where id i comes with probability proportional to 1 / weight(i) (Efraimidis and
@@ -109,42 +66,6 @@ std::vector<vtkIdType> Draw(vtkIdType n, vtkIdType count, std::uint64_t seed, We
   return ids;
 }
 
-// Mean over the particles of the mean distance to their k nearest other particles (Lavg).
-double AverageSpacing(std::vector<double>& particles, int k)
-{
-  const vtkIdType n = static_cast<vtkIdType>(particles.size() / 3);
-  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(particles);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(set);
-  locator->BuildLocator();
-  std::vector<double> spacing(static_cast<std::size_t>(n));
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkIdList* ids = localIds.Local();
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const double* x = &particles[3 * i];
-        locator->FindClosestNPoints(k + 1, x, ids);
-        // Sorted by distance; the particle itself is among them unless k + 1 duplicates are.
-        double sum = 0.0;
-        int used = 0;
-        for (vtkIdType m = 0; m < ids->GetNumberOfIds() && used < k; ++m)
-        {
-          const vtkIdType q = ids->GetId(m);
-          if (q != i)
-          {
-            sum += std::sqrt(pcc::detail::Distance2(x, &particles[3 * q]));
-            ++used;
-          }
-        }
-        spacing[i] = used > 0 ? sum / used : 0.0;
-      }
-    });
-  return pcc::Mean(spacing);
-}
-
 // The coordinates of the points `ids` of `points`.
 std::vector<double> Gather(const std::vector<double>& points, const std::vector<vtkIdType>& ids)
 {
@@ -162,7 +83,7 @@ std::vector<double> Gather(const std::vector<double>& points, const std::vector<
 pcc::BucketedPoints Bucket(std::vector<double>& xyz, double size)
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+  vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
   double bounds[6];
   set->GetBounds(bounds);
   double divisions[3];
@@ -275,7 +196,7 @@ int vtkWLOPFilter::RequestData(
     vtkErrorMacro("All input points coincide: there is no surface to project onto.");
     return 1;
   }
-  std::vector<double> points = Coordinates(input->GetPoints());
+  std::vector<double> points = vtkPointCloudUtilities::GetCoordinates(input->GetPoints());
 
   // --- The initial particles: port 1, or drawn from the input.
   std::vector<double> particles;
@@ -295,11 +216,11 @@ int vtkWLOPFilter::RequestData(
       vtkErrorMacro("The initial particles are refused: " << reason);
       return 1;
     }
-    particles = Coordinates(initial->GetPoints());
+    particles = vtkPointCloudUtilities::GetCoordinates(initial->GetPoints());
     vtkDataArray* aliveArray = initial->GetPointData()->GetArray("Alive");
     vtkDataArray* frozenArray = initial->GetPointData()->GetArray("Frozen");
-    alive = Flags(aliveArray, n, 1);
-    frozen = Flags(frozenArray, n, 0);
+    alive = vtkPointCloudUtilities::GetFlags(aliveArray, n, 1);
+    frozen = vtkPointCloudUtilities::GetFlags(frozenArray, n, 0);
     hasFrozen = frozenArray != nullptr;
   }
   else
@@ -323,7 +244,7 @@ int vtkWLOPFilter::RequestData(
       // the spacing per iteration, does not have to carry them across the density gradient.
       std::vector<double> uniform = Gather(points, ids);
       const int k = static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, count - 1));
-      const double radius = 0.5 * AverageSpacing(uniform, k);
+      const double radius = 0.5 * vtkPointCloudUtilities::ComputeAverageSpacing(uniform, k);
       std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
       if (radius > 0.0)
       {
@@ -367,7 +288,7 @@ int vtkWLOPFilter::RequestData(
     }
     const int k =
       static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, numberOfParticles - 1));
-    this->ComputedAverageSpacing = AverageSpacing(particles, k);
+    this->ComputedAverageSpacing = vtkPointCloudUtilities::ComputeAverageSpacing(particles, k);
     h = this->SupportRadiusFactor * this->ComputedAverageSpacing;
     if (!(h > 0.0))
     {
