@@ -1,5 +1,6 @@
-# Bench-only peer: CGAL's WLOP, built by scripts/bench when libcgal-dev is installed. A project of
-# its own so that CGAL never becomes a dependency of the module, the tests or CI.
+# Bench-only peers: CGAL's WLOP and its jet normals + MST orientation, built by scripts/bench when
+# libcgal-dev is installed. A project of its own so that CGAL never becomes a dependency of the
+# module, the tests or CI.
 cmake_minimum_required(VERSION 3.16)
 project(PCCBenchCGALPeer CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -11,5 +12,10 @@ find_package(CGAL REQUIRED)
 # Parallel_tag falls back to sequential code without TBB: require it, so 2 threads really are 2.
 find_package(TBB REQUIRED)
 include(CGAL_TBB_support)
+# jet_estimate_normals fits its jets with Eigen's SVD.
+find_package(Eigen3 3.1.0 REQUIRED)
+include(CGAL_Eigen3_support)
 add_executable(cgal_wlop cgal_wlop.cxx)
 target_link_libraries(cgal_wlop PRIVATE CGAL::CGAL CGAL::TBB_support)
+add_executable(cgal_normals cgal_normals.cxx)
+target_link_libraries(cgal_normals PRIVATE CGAL::CGAL CGAL::TBB_support CGAL::Eigen3_support)
