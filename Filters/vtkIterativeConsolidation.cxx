@@ -305,29 +305,34 @@ int vtkIterativeConsolidation::RequestData(
     const double base = pass * share;
     std::string error;
 
-    // 1. Particles.
-    vtkNew<vtkWLOPFilter> wlop;
-    wlop->SetInputData(points);
-    if (pass > 0)
-    {
-      wlop->SetParticlesData(NextParticles(particles, points, pass - 1));
-    }
-    wlop->SetParticleFraction(this->ComputedParticleFraction);
-    wlop->SetRandomSeed(this->RandomSeed);
-    wlop->SetRepulsionMu(this->RepulsionMu);
-    wlop->SetSupportRadius(h);
-    wlop->SetNumberOfIterations(this->WLOPIterations);
-    if (!(error = runner.Run(wlop, base, base + 0.3 * share)).empty())
-    {
-      return fail(pass, WLOP_STAGE, error);
-    }
-    particles = Keep(wlop->GetOutput());
+    // 1. Particles. Pass 0: drawn from P and relaxed by WLOP. Later passes: the particles so far
+    // (no longer Alive) plus the points merged in the previous pass, Alive, as they are: they
+    // come from the up-sampling of denoised particles, already on the surface and evenly spaced,
+    // and a WLOP relaxation on P pulls the extrapolated front back towards the scanned side (its
+    // attraction averages the input around a particle, which lies behind the front): on the demo
+    // scan that held the hole fill at 79 % instead of 94 % (docs/ALGORITHM.md).
     if (pass == 0)
     {
+      vtkNew<vtkWLOPFilter> wlop;
+      wlop->SetInputData(points);
+      wlop->SetParticleFraction(this->ComputedParticleFraction);
+      wlop->SetRandomSeed(this->RandomSeed);
+      wlop->SetRepulsionMu(this->RepulsionMu);
+      wlop->SetSupportRadius(h);
+      wlop->SetNumberOfIterations(this->WLOPIterations);
+      if (!(error = runner.Run(wlop, base, base + 0.3 * share)).empty())
+      {
+        return fail(pass, WLOP_STAGE, error);
+      }
+      particles = Keep(wlop->GetOutput());
       h = wlop->GetComputedSupportRadius();
       lavg = wlop->GetComputedAverageSpacing() > 0.0 ? wlop->GetComputedAverageSpacing() : h / 2;
       this->ComputedSupportRadius = h;
       this->ComputedAverageSpacing = lavg;
+    }
+    else
+    {
+      particles = NextParticles(particles, points, pass - 1);
     }
     lap(WLOP_STAGE);
     if (this->CheckAbort())

@@ -7,7 +7,8 @@
  * through), pass after pass (docs/ALGORITHM.md, "The loop"):
  * 1. particles: pass 0 draws ParticleFraction of the points P and relaxes them by WLOP
  *    (vtkWLOPFilter); a later pass keeps the particles it has (not Alive: they stay and repel) and
- *    adds, Alive, one particle per point merged in the previous pass, and relaxes those;
+ *    adds, Alive, one particle per point merged in the previous pass (not relaxed again: see
+ *    docs/ALGORITHM.md);
  * 2. pass 0 only, with EnableOutlierRemoval: the mean-shift outlier test on the particles
  *    (vtkMeanShiftOutlierRemoval), then every point of P farther than h from the up-sampled clean
  *    particles leaves P (vtkConsolidationSelection, RemoveFar);
@@ -105,7 +106,7 @@ public:
 
   ///@{
   /**
-   * WLOP iterations per pass (default 20, range [1, 1000]) and repulsion iterations per pass
+   * WLOP iterations (pass 0; default 20, range [1, 1000]) and repulsion iterations per pass
    * (default 40, range [0, 10000]; docs/ALGORITHM.md for why 40).
    */
   vtkSetClampMacro(WLOPIterations, int, 1, 1000);

@@ -76,13 +76,13 @@ void Print(const char* label, vtkPointCloudQuality* q)
 
 } // namespace
 
-// The main job: a 200k-point two-view scan of the two legs, depth noise 0.2 %, 2 % outliers.
-// Measured (seed 3, 2 passes): accuracy mean 0.048 % of the diagonal (raw 0.214 %), residue
-// 0.004 % (raw 1.69 %), completeness(1 %) 97.3 % (raw 90.7 %), hole fill 73.4 %, NN CV 0.164
-// (raw 1.15); without the repulsion the hole fill is 3.5 %. The targets are residue
-// <= 0.1 %, accuracy <= 0.1 %, NN CV <= 0.2, hole fill >= 0.8, completeness(1 %) >= 0.97: the
-// hole fill is not met yet by this first version, and the residue varies with the seed (0.17 %
-// on the demo's scan): the thresholds below are what it does today, with a margin.
+// The main job: a 200k-point two-view scan of the two legs, depth noise 0.2 %, 2 % outliers,
+// against the targets: residue <= 0.1 %, accuracy <= 0.1 %, NN CV <= 0.2, hole fill
+// >= 0.8, completeness(1 %) >= 0.97. Measured (seed 3, 3 passes): accuracy mean 0.061 % of the
+// diagonal (raw 0.214 %), residue 0.036 % (raw 1.69 %), completeness(1 %) 98.8 % (raw 90.7 %),
+// hole fill 89.0 %, NN CV 0.158 (raw 1.15); without the repulsion the hole fill is 3.5 %. The
+// residue depends on the scan: 0.23 % on the demo's (seed 1), where the extrapolation of the
+// sides of the legs by spheres goes farther from the true cylinders (docs/ALGORITHM.md).
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -106,10 +106,10 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
             << consolidation->GetNumberOfMergedPoints() << "\n";
   EXPECT_LT(q->GetAccuracyMean(), 0.001);
   EXPECT_LT(q->GetAccuracyMean(), 0.5 * raw->GetAccuracyMean());
-  EXPECT_LT(q->GetOutlierResidue(), 0.0025);
+  EXPECT_LT(q->GetOutlierResidue(), 0.001);
   EXPECT_LT(q->GetOutlierResidue(), 0.2 * raw->GetOutlierResidue());
   EXPECT_GE(q->GetCompleteness(1), 0.97);
-  EXPECT_GE(q->GetHoleFill(), 0.7);
+  EXPECT_GE(q->GetHoleFill(), 0.8);
   EXPECT_LE(q->GetUniformityCV(), 0.2);
 
   // Field data: one entry per pass.
