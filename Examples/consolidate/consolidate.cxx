@@ -49,7 +49,8 @@ commands:
   normals IN -o OUT      oriented normals (PCA + minimum spanning tree orientation)
   repulse IN -o OUT      move particles along their APSS into holes (paper IV-C)
   run IN -o OUT          the whole iterative consolidation (denoise, remove outliers, fill holes)
-  demo                   scan a built-in shape, evaluate it, write PLY files and a PNG
+  demo                   scan a built-in shape, consolidate it, evaluate both, write PLY files
+                         and a PNG
 
 MESH is a triangle mesh file (.ply .obj .off .stl .vtp) or a built-in shape: sphere, torus,
 trefoil, twolegs. Point clouds: read .ply .xyz .txt .pts .csv .pcd .vtp .off .obj,
@@ -148,8 +149,9 @@ const char* const DemoUsage = R"(usage: consolidate demo [options]
   --out DIR          output folder (default demo-output)
   --seed S           random seed (default 1)
   --samples N        surface samples of the evaluation (default 100000)
-Scans the shape from two views with depth noise and 2 % outliers, evaluates the scan and writes
-DIR/raw.ply, DIR/reference.vtp, DIR/figures.json and (with a display) DIR/raw.png.
+Scans the shape from two views with depth noise and 2 % outliers, consolidates the scan, evaluates
+both against the true surface and writes DIR/raw.ply, DIR/consolidated.ply, DIR/reference.vtp,
+DIR/figures.json and (with a display) DIR/demo.png.
 )";
 
 const std::set<std::string> CommonValued = { "threads", "json" };
@@ -744,19 +746,48 @@ int Demo(const Arguments& args)
             << " s):\n";
   PrintFigures(quality, std::cout);
 
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(raw);
+  Progress::Attach(consolidation, "consolidate");
+  const Stopwatch runClock;
+  Run(consolidation, "consolidate");
+  const double runSeconds = runClock.Seconds();
+  vtkPolyData* result = consolidation->GetOutput();
+  const std::string resultPath = (dir / "consolidated.ply").string();
+  SavePoints(result, resultPath);
+  std::cout << "consolidated in " << consolidation->GetNumberOfIterationsRun() << " passes, "
+            << std::setprecision(3) << runSeconds << " s: " << result->GetNumberOfPoints()
+            << " points with normals\n";
+  const auto consolidated = Evaluate(result, reference, raw, args);
+  std::cout << "consolidated vs the true surface:\n";
+  PrintFigures(consolidated, std::cout);
+
   Json j;
   j.Text("shape", shapeName)
     .Object("scan", ScanJson(scanner, scanSeconds))
-    .Object("raw", FiguresJson(quality));
+    .Object("raw", FiguresJson(quality))
+    .Object("consolidated", FiguresJson(consolidated))
+    .Object("consolidation",
+      Json()
+        .Integer("passes", consolidation->GetNumberOfIterationsRun())
+        .Number("support_radius", consolidation->GetComputedSupportRadius())
+        .Integer("outlier_particles", consolidation->GetNumberOfOutlierParticles())
+        .Integer("outlier_points", consolidation->GetNumberOfOutlierPoints())
+        .Integer("merged_points", consolidation->GetNumberOfMergedPoints())
+        .Number("seconds", runSeconds));
   const std::string jsonPath = args.String("json", (dir / "figures.json").string());
   j.Save(jsonPath);
-  std::cout << "wrote " << rawPath << ", " << (dir / "reference.vtp").string() << ", " << jsonPath;
+  std::cout << "wrote " << rawPath << ", " << resultPath << ", " << (dir / "reference.vtp").string()
+            << ", " << jsonPath;
   if (CanRender())
   {
-    const std::string png = (dir / "raw.png").string();
-    // The true surface (its mesh vertices) beside the scan shows what the scanner missed.
-    RenderPanels({ { reference, "true surface" },
-                   { raw, "raw scan: " + std::to_string(raw->GetNumberOfPoints()) + " points" } },
+    const std::string png = (dir / "demo.png").string();
+    // The true surface (its mesh vertices), the scan and the result: what the scanner missed and
+    // what the consolidation filled.
+    RenderPanels(
+      { { reference, "true surface" },
+        { raw, "raw scan: " + std::to_string(raw->GetNumberOfPoints()) + " points" },
+        { result, "consolidated: " + std::to_string(result->GetNumberOfPoints()) + " points" } },
       png);
     std::cout << ", " << png;
   }
