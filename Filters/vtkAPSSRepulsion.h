@@ -21,12 +21,15 @@
  * h is SupportRadius, or when that is 0, SupportRadiusFactor x Lavg with Lavg the mean distance
  * of a particle to its 20 nearest particles (as vtkWLOPFilter). Lavg, the bound of eq. (5), is
  * AverageSpacing, or measured when that is 0. An iteration moves every particle from the previous
- * positions and normals (Jacobi). The angle of eq. (5) is read AS_PRINTED by default,
- * varpi = min{|l'|, Lavg} / (2 pi |x - c|), at most pi/4; ARC_LENGTH drops the 2 pi (the particle
- * travels an arc as long as its tangential repulsion). The choice, and the default number of
- * iterations, come from the experiment in docs/ALGORITHM.md: without the 2 pi the holes close
- * about 6 times faster per iteration, but the Jacobi repulsion overshoots (its gain exceeds 1)
- * and the particles near the hole oscillate from one iteration to the next.
+ * positions and normals (Jacobi), along the APSS of the particles as they came in (fixed for the
+ * whole call: fitted to the moving particles the surface itself drifts, like an iterated
+ * smoothing; Kernels/Repulsion.h), so a call extends the surface by at most about h. The angle of
+ * eq. (5) is read AS_PRINTED by default, varpi = min{|l'|, Lavg} / (2 pi |x - c|), at most pi/4;
+ * ARC_LENGTH drops the 2 pi (the particle travels an arc as long as its tangential repulsion). The
+ * choice, and the default number of iterations, come from the experiment in docs/ALGORITHM.md:
+ * without the 2 pi the holes close about 6 times faster per iteration, but the Jacobi repulsion
+ * overshoots (its gain exceeds 1) and the particles near the hole oscillate from one iteration to
+ * the next.
  *
  * Output: the particles as double points, in input order, with all the input's point data; the
  * moved particles get the normal of their last fit (turned to agree with the old normal) in

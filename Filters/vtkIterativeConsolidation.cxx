@@ -51,7 +51,8 @@ enum Stage
   SELECTION_STAGE,
   NUMBER_OF_STAGES
 };
-const char* const StageNames[NUMBER_OF_STAGES] = { "WLOP", "outliers", "normals", "repulsion",
+// "particles": WLOP in pass 0, gathering the merged points in later passes.
+const char* const StageNames[NUMBER_OF_STAGES] = { "particles", "outliers", "normals", "repulsion",
   "upsampling", "selection" };
 
 // Runs one inner filter with its progress mapped onto [begin, end] of the composite's and its

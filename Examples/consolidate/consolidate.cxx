@@ -132,7 +132,7 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
   --fraction F       initial particles as a fraction of the input (default: 5 %, 20 % if small)
   --mu M             repulsion weight in [0, 0.5) (default 0.45)
   --radius H         support radius in world units (default: 2 x the mean particle spacing)
-  --wlop-iterations N       WLOP iterations per pass (default 20)
+  --wlop-iterations N       WLOP iterations of the first pass (default 20)
   --repulsion-iterations N  repulsion iterations per pass (default 40)
   --passes N         maximum number of passes (default 10)
   --stop F           stop when a pass merges fewer than F x the particles (default 0.005)
