@@ -63,6 +63,34 @@ else ()
   vtk_module_build(MODULES ${pcc_modules} INSTALL_HEADERS ON)
 endif ()
 
+# Python wrapping: `from pointcloudconsolidation import vtkIterativeConsolidation` in pvpython and
+# pvbatch (or vtkpython) on plain VTK objects. The wrapped module imports VTK's own (vtkmodules).
+option(PCC_WRAP_PYTHON "Wrap the module for Python (needs a VTK built with Python)" ON)
+if (PCC_WRAP_PYTHON AND NOT VTK_WRAP_PYTHON)
+  message(FATAL_ERROR "PCC_WRAP_PYTHON needs a VTK with Python wrapping; set it OFF to skip")
+endif ()
+if (PCC_WRAP_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  # Next to VTK's vtkmodules (lib/python3/dist-packages for Debian's ParaView and VTK).
+  set(PCC_PYTHON_DESTINATION "${VTK_PYTHONPATH}" CACHE STRING
+    "Where the Python package pointcloudconsolidation goes, relative to the prefix")
+  vtk_module_wrap_python(
+    MODULES PointCloudConsolidation
+    TARGET PointCloudConsolidationPythonModules
+    PYTHON_PACKAGE pointcloudconsolidation
+    MODULE_DESTINATION "${PCC_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    BUILD_STATIC OFF
+    INSTALL_HEADERS OFF)
+  # The package re-exports the classes: `from pointcloudconsolidation import vtkX`.
+  set(pcc_python_init "${CMAKE_BINARY_DIR}/${PCC_PYTHON_DESTINATION}/pointcloudconsolidation/__init__.py")
+  file(WRITE "${pcc_python_init}"
+    "\"\"\"PointCloudConsolidation: the VTK classes of the module (Liu, Chan and Wang 2012).\"\"\"\n"
+    "from .PointCloudConsolidation import *  # noqa: F401,F403\n")
+  install(FILES "${pcc_python_init}"
+    DESTINATION "${PCC_PYTHON_DESTINATION}/pointcloudconsolidation" COMPONENT python)
+endif ()
+
 add_subdirectory(Examples)
 if (BUILD_TESTING)
   enable_testing()

@@ -5,14 +5,26 @@
         Reads a point cloud as points with one vertex cell each, so it renders at once:
         PLY (ascii and binary), XYZ / TXT / PTS / CSV (x y z [nx ny nz]), PCD (ascii and binary),
         VTP, and the vertices of OFF and OBJ files. Normals become the active normals.
-        Points with NaN or Inf coordinates are dropped with a warning.
+        Points with NaN or Inf coordinates are dropped with a warning. File &gt; Open offers it for
+        .xyz, .pts and .pcd, which ParaView cannot read; for .txt and .csv point lists (which ParaView's
+        own CSV reader claims) create it from Sources &gt; Point Cloud Consolidation or in Python:
+        PointCloudReader(FileName="scan.txt").
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
         <FileListDomain name="files"/>
         <Documentation>The file to read.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="ReadFaces" command="SetReadFaces" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also read the faces of a mesh file (PLY, OFF, OBJ, VTP) and output polygons instead of vertex
+          cells, e.g. to read a reference surface for Point Cloud Quality. Files without faces give the
+          point cloud either way.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
-        <ReaderFactory extensions="xyz pts pcd csv txt off" file_description="Point Cloud Files (Point Cloud Consolidation)"/>
+        <ShowInMenu category="Point Cloud Consolidation"/>
+        <ReaderFactory extensions="xyz pts pcd" file_description="Point Cloud Files (XYZ, PTS, PCD)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

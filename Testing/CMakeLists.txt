@@ -6,6 +6,9 @@ add_test(NAME TestConsolidateCLI
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestConsolidateCLI.py"
           $<TARGET_FILE:consolidate> "${CMAKE_CURRENT_BINARY_DIR}/cli-output")
 
+# Where the wrapped package pointcloudconsolidation is in the build tree.
+set(pcc_pythonpath "${CMAKE_BINARY_DIR}/${PCC_PYTHON_DESTINATION}")
+
 # The ParaView plugin through pvpython (only when the plugin is built).
 if (PCC_USE_PARAVIEW)
   find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
@@ -14,6 +17,16 @@ if (PCC_USE_PARAVIEW)
             $<TARGET_FILE:PointCloudConsolidationPlugin>)
   # ParaView only logs a bad XML element (e.g. an unknown domain) and carries on: fail on any error line.
   set_tests_properties(TestPluginProxies PROPERTIES
-    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"
+    FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:")
+endif ()
+
+# The Python wrapping: the XML against the classes, and the classes used directly in pvpython.
+if (PCC_USE_PARAVIEW AND PCC_WRAP_PYTHON)
+  add_test(NAME TestPluginXML
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginXML.py"
+            "${PROJECT_SOURCE_DIR}/Plugin")
+  set_tests_properties(TestPluginXML PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${pcc_pythonpath}"
     FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:")
 endif ()
