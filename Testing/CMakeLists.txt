@@ -29,4 +29,10 @@ if (PCC_USE_PARAVIEW AND PCC_WRAP_PYTHON)
   set_tests_properties(TestPluginXML PROPERTIES
     ENVIRONMENT "PYTHONPATH=${pcc_pythonpath}"
     FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:")
+  add_test(NAME TestPythonWrapping
+    COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonWrapping.py"
+            "${CMAKE_CURRENT_BINARY_DIR}/python-wrapping")
+  set_tests_properties(TestPythonWrapping PROPERTIES
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"
+    FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:")
 endif ()
