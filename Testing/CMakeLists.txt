@@ -36,3 +36,22 @@ if (PCC_USE_PARAVIEW AND PCC_WRAP_PYTHON)
     ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"
     FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:")
 endif ()
+
+# The real paraview GUI under a virtual X server: the plugin autoloads from PV_PLUGIN_PATH, Iterative
+# Consolidation runs and the screenshot must show points (needs xvfb, xauth, libgl1-mesa-dri).
+if (PCC_USE_PARAVIEW)
+  find_program(PARAVIEW_EXECUTABLE paraview)
+  find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+  if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
+    add_test(NAME TestParaViewGUI
+      COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestParaViewGUI.py"
+              "${PARAVIEW_EXECUTABLE}" "${XVFB_RUN_EXECUTABLE}"
+              $<TARGET_FILE_DIR:PointCloudConsolidationPlugin> "${CMAKE_CURRENT_BINARY_DIR}/gui")
+    set_tests_properties(TestParaViewGUI PROPERTIES
+      ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
+      FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
+      TIMEOUT 400)
+  else ()
+    message(STATUS "TestParaViewGUI skipped: paraview or xvfb-run not found")
+  endif ()
+endif ()
