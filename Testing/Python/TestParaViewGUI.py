@@ -1,9 +1,13 @@
-"""The real paraview GUI under xvfb-run: the plugin loads through PV_PLUGIN_PATH, Iterative
-Consolidation runs in the GUI and its screenshot shows the points.
+"""The real paraview GUI under xvfb-run, with the plugin loaded through PV_PLUGIN_PATH:
+
+1. the menus: ApplyFromMenus.xml (QtTesting events) picks Sample Shape, Virtual Scanner and
+   Iterative Consolidation from the Sources and Filters menus and presses Apply for each;
+   paraview exits non-zero when an entry or widget is missing;
+2. the picture: ParaViewGUIScript.py (paraview --script) applies Iterative Consolidation in the
+   GUI's render view and saves a screenshot, which must have point pixels: between 2 % and 60 %
+   of it lit on the black background (a blank image, or one filled by an error dialog, fails).
 
 Run by ctest as: pvpython TestParaViewGUI.py <paraview> <xvfb-run> <plugin dir> <output dir>
-The screenshot must have point pixels: between 2 % and 60 % of it lit on the black background
-(a blank image, or one filled by an error dialog, fails).
 """
 import os
 import subprocess
@@ -16,12 +20,21 @@ os.makedirs(output, exist_ok=True)
 for name in ("status.txt", "consolidated.png"):
     if os.path.exists(os.path.join(output, name)):
         os.remove(os.path.join(output, name))
-script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ParaViewGUIScript.py")
+here = os.path.dirname(os.path.abspath(__file__))
 env = dict(os.environ, PV_PLUGIN_PATH=plugin_dir, PCC_GUI_OUTPUT=output)
-# --dr: no user settings, so a developer's own ParaView configuration cannot change the result.
-run = subprocess.run([xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr",
-                      "--script=" + script], env=env, timeout=300, capture_output=True, text=True)
-print(run.stdout[-2000:], run.stderr[-2000:])
+
+
+def gui(*arguments):
+    # --dr: no user settings, so a developer's own ParaView configuration cannot change the result.
+    run = subprocess.run([xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr"]
+                         + list(arguments), env=env, timeout=300, capture_output=True, text=True)
+    print(run.stdout[-2000:], run.stderr[-2000:])
+    return run.returncode
+
+
+menus = gui("--test-script=" + os.path.join(here, "ApplyFromMenus.xml"), "--exit")
+assert menus == 0, "the menu events failed (paraview exit status %d)" % menus
+gui("--script=" + os.path.join(here, "ParaViewGUIScript.py"))
 with open(os.path.join(output, "status.txt")) as f:
     status = f.read()
 assert status.startswith("ok"), status
