@@ -51,7 +51,18 @@ if (PCC_USE_PARAVIEW)
       ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
       FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
       TIMEOUT 400)
+    # The pvpython example (its picture needs a display too).
+    if (PCC_WRAP_PYTHON)
+      add_test(NAME TestExamplePython
+        COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestExamplePython.py"
+                "${PROJECT_SOURCE_DIR}/Examples/Python/consolidate_file.py" "${XVFB_RUN_EXECUTABLE}"
+                $<TARGET_FILE:PointCloudConsolidationPlugin> "${CMAKE_CURRENT_BINARY_DIR}/example-python")
+      set_tests_properties(TestExamplePython PROPERTIES
+        ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"
+        FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
+        TIMEOUT 400)
+    endif ()
   else ()
-    message(STATUS "TestParaViewGUI skipped: paraview or xvfb-run not found")
+    message(STATUS "TestParaViewGUI and TestExamplePython skipped: paraview or xvfb-run not found")
   endif ()
 endif ()
