@@ -54,6 +54,9 @@ if (PCC_USE_PARAVIEW)
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
     TARGET PointCloudConsolidation_plugins)
+  # paraview_plugin_build puts the module's library next to the plugin.
+  set(pcc_module_library_dir
+    "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/PointCloudConsolidationPlugin")
 else ()
   find_package(VTK REQUIRED COMPONENTS ${pcc_vtk_components} ${pcc_cli_components})
   vtk_module_scan(
@@ -61,6 +64,7 @@ else ()
     REQUEST_MODULES PointCloudConsolidation
     PROVIDES_MODULES pcc_modules)
   vtk_module_build(MODULES ${pcc_modules} INSTALL_HEADERS ON)
+  set(pcc_module_library_dir "${CMAKE_INSTALL_LIBDIR}")
 endif ()
 
 # Python wrapping: `from pointcloudconsolidation import vtkIterativeConsolidation` in pvpython and
@@ -79,7 +83,7 @@ if (PCC_WRAP_PYTHON)
     TARGET PointCloudConsolidationPythonModules
     PYTHON_PACKAGE pointcloudconsolidation
     MODULE_DESTINATION "${PCC_PYTHON_DESTINATION}"
-    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_DESTINATION "${pcc_module_library_dir}"
     BUILD_STATIC OFF
     INSTALL_HEADERS OFF)
   # The package re-exports the classes: `from pointcloudconsolidation import vtkX`.
