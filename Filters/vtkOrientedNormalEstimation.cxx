@@ -399,7 +399,67 @@ int vtkOrientedNormalEstimation::RequestData(
       });
   }
 
-  // --- Output: points without a normal of their own take their nearest valid neighbour's.
+  // --- Output: points without a normal of their own take their nearest valid neighbour's. That
+  // is usually in their k-nearest row; a point whose whole row is degenerate too (more than k
+  // copies of one point, or a collinear cluster apart from the rest) takes the nearest valid point
+  // of the whole set, so every point gets a unit normal.
+  std::vector<vtkIdType> source(static_cast<std::size_t>(n), -1);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        if (valid[i])
+        {
+          source[i] = i;
+          continue;
+        }
+        const std::uint32_t* row = graph.Ids.data() + static_cast<std::size_t>(i) * k;
+        for (int s = 0; s < k && source[i] < 0; ++s)
+        {
+          if (row[s] != pcc::NeighborGraph::NoNeighbor && valid[row[s]])
+          {
+            source[i] = static_cast<vtkIdType>(row[s]);
+          }
+        }
+      }
+    });
+  std::vector<vtkIdType> orphans;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (source[i] < 0)
+    {
+      orphans.push_back(i);
+    }
+  }
+  if (!orphans.empty())
+  {
+    std::vector<double> validXYZ;
+    std::vector<vtkIdType> validIds;
+    validXYZ.reserve(3 * static_cast<std::size_t>(numberValid));
+    validIds.reserve(static_cast<std::size_t>(numberValid));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (valid[i])
+      {
+        validXYZ.insert(validXYZ.end(), &points[3 * i], &points[3 * i] + 3);
+        validIds.push_back(i);
+      }
+    }
+    auto validSet = vtkPointCloudUtilities::WrapCoordinates(validXYZ);
+    vtkNew<vtkStaticPointLocator> validLocator;
+    validLocator->SetDataSet(validSet);
+    validLocator->BuildLocator();
+    vtkSMPTools::For(0, static_cast<vtkIdType>(orphans.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType o = begin; o < end; ++o)
+        {
+          const vtkIdType i = orphans[o];
+          source[i] = validIds[validLocator->FindClosestPoint(&points[3 * i])];
+        }
+      });
+  }
   vtkNew<vtkFloatArray> normalArray;
   normalArray->SetName("Normals");
   normalArray->SetNumberOfComponents(3);
@@ -415,18 +475,10 @@ int vtkOrientedNormalEstimation::RequestData(
       float* out = normalArray->GetPointer(0);
       for (vtkIdType i = begin; i < end; ++i)
       {
-        const double* source = valid[i] ? &normals[3 * i] : nullptr;
-        const std::uint32_t* row = graph.Ids.data() + static_cast<std::size_t>(i) * k;
-        for (int s = 0; s < k && !source; ++s)
-        {
-          if (row[s] != pcc::NeighborGraph::NoNeighbor && valid[row[s]])
-          {
-            source = &normals[3 * static_cast<std::size_t>(row[s])];
-          }
-        }
+        const double* normal = &normals[3 * static_cast<std::size_t>(source[i])];
         for (int c = 0; c < 3; ++c)
         {
-          out[3 * i + c] = source ? static_cast<float>(sign * source[c]) : 0.0f;
+          out[3 * i + c] = static_cast<float>(sign * normal[c]);
         }
       }
     });

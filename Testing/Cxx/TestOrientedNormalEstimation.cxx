@@ -12,6 +12,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointCloudUtilities.h"
 #include "vtkPointData.h"
@@ -607,6 +608,47 @@ TEST(OrientedNormalEstimation, DegeneratePointsTakeANeighboursNormal)
   filter->Update();
   EXPECT_EQ(errors.Count, 1);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(OrientedNormalEstimation, CopiesOfOnePointTakeTheNearestValidNormal)
+{
+  // More than k copies of one point (what the iterative consolidation once made by merging a
+  // particle again every pass): the k nearest of each copy are copies, no point of the row has a
+  // normal, and the copies must still get one: the nearest valid point's. One cluster of 40
+  // copies sits on a grid point of the plane z = 0 (so that grid point has none of its own
+  // either), one floats 0.2 above the plane.
+  std::vector<double> xyz;
+  for (int i = 0; i < 30; ++i)
+  {
+    for (int j = 0; j < 30; ++j)
+    {
+      xyz.insert(xyz.end(), { 0.01 * i, 0.01 * j, 0.0 });
+    }
+  }
+  for (int c = 0; c < 40; ++c)
+  {
+    xyz.insert(xyz.end(), { 0.1, 0.1, 0.0 });
+  }
+  for (int c = 0; c < 40; ++c)
+  {
+    xyz.insert(xyz.end(), { 0.2, 0.2, 0.2 });
+  }
+  vtkNew<vtkOrientedNormalEstimation> filter;
+  ErrorCounter errors(filter);
+  auto out = Estimate(Cloud(xyz), filter);
+  EXPECT_EQ(errors.Count, 0);
+  // The 80 copies and the grid point (10, 10) under the first cluster.
+  EXPECT_EQ(filter->GetNumberOfDegeneratePoints(), 81);
+  vtkDataArray* normals = out->GetPointData()->GetNormals();
+  ASSERT_NE(normals, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double n[3];
+    normals->GetTuple(i, n);
+    ASSERT_NEAR(vtkMath::Norm(n), 1.0, 1e-6) << "point " << i;
+    // The plane faces +z (an open flat component), and every copy takes a grid point's normal.
+    EXPECT_NEAR(n[2], 1.0, 1e-6) << "point " << i;
+  }
 }
 
 TEST(OrientedNormalEstimation, BadInputGivesAnErrorAndEmptyOutput)
