@@ -124,37 +124,99 @@ vtkSmartPointer<vtkPolyData> Keep(vtkPolyData* data)
   return copy;
 }
 
-// The particles of the next pass: the current ones (no longer Alive, Frozen kept) followed by one
-// Alive, not Frozen particle per point of `points` merged in pass `pass`.
-vtkSmartPointer<vtkPolyData> NextParticles(vtkPolyData* particles, vtkPolyData* points, int pass)
+// The particles of the next pass: the current ones (Frozen kept) followed by one Alive, not
+// Frozen particle per point of `points` merged in pass `pass`, except where that point is a
+// current particle (within 1e-6 h: the up-sampling's output holds the particles too, and those the
+// repulsion carried into a gap are merged): that particle is Alive instead of gaining a copy.
+// Copies would move as one (the repulsion skips coincident pairs), be merged again, and double in
+// number every pass until a particle's k nearest are all copies of it and it has no normal.
+// A current particle is also Alive again when it lies within `wakeRadius` of a merged point: the
+// front of the extrapolation is where the merged points are, and the particles just behind it
+// would otherwise stay where the last pass left them.
+vtkSmartPointer<vtkPolyData> NextParticles(
+  vtkPolyData* particles, vtkPolyData* points, int pass, double h, double wakeRadius)
 {
   vtkDataArray* iteration = points->GetPointData()->GetArray("Iteration");
   vtkDataArray* frozen = particles->GetPointData()->GetArray("Frozen");
   const vtkIdType old = particles->GetNumberOfPoints();
-  vtkNew<vtkPoints> xyz;
-  xyz->SetDataTypeToDouble();
-  xyz->DeepCopy(particles->GetPoints());
-  std::vector<unsigned char> frozenFlags;
-  for (vtkIdType i = 0; i < old; ++i)
-  {
-    frozenFlags.push_back(frozen && frozen->GetComponent(i, 0) != 0.0 ? 1 : 0);
-  }
+  std::vector<double> merged;
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
   {
     if (iteration && static_cast<int>(iteration->GetComponent(i, 0)) == pass)
     {
-      xyz->InsertNextPoint(points->GetPoint(i));
-      frozenFlags.push_back(0);
+      double x[3];
+      points->GetPoint(i, x);
+      merged.insert(merged.end(), x, x + 3);
+    }
+  }
+  const vtkIdType count = static_cast<vtkIdType>(merged.size() / 3);
+  std::vector<unsigned char> alive(static_cast<std::size_t>(old), 0);
+  std::vector<vtkIdType> same(static_cast<std::size_t>(count), -1);
+  if (count > 0)
+  {
+    vtkNew<vtkStaticPointLocator> particleLocator;
+    particleLocator->SetDataSet(particles);
+    particleLocator->BuildLocator();
+    const double tolerance = 1e-6 * h;
+    vtkSMPTools::For(0, count,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        double d2 = 0.0;
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          same[i] = particleLocator->FindClosestPointWithinRadius(tolerance, &merged[3 * i], d2);
+        }
+      });
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      if (same[i] >= 0)
+      {
+        alive[same[i]] = 1;
+      }
+    }
+  }
+  if (wakeRadius > 0.0 && count > 0)
+  {
+    auto set = vtkPointCloudUtilities::WrapCoordinates(merged);
+    vtkNew<vtkStaticPointLocator> mergedLocator;
+    mergedLocator->SetDataSet(set);
+    mergedLocator->BuildLocator();
+    vtkSMPTools::For(0, old,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        double x[3];
+        double d2 = 0.0;
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          particles->GetPoint(i, x);
+          if (mergedLocator->FindClosestPointWithinRadius(wakeRadius, x, d2) >= 0)
+          {
+            alive[i] = 1;
+          }
+        }
+      });
+  }
+  vtkNew<vtkPoints> xyz;
+  xyz->SetDataTypeToDouble();
+  xyz->DeepCopy(particles->GetPoints());
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (same[i] < 0)
+    {
+      xyz->InsertNextPoint(&merged[3 * i]);
     }
   }
   const vtkIdType n = xyz->GetNumberOfPoints();
   auto next = vtkSmartPointer<vtkPolyData>::New();
   next->SetPoints(xyz);
-  auto alive = Flags("Alive", n, 0);
-  std::fill(alive->GetPointer(old), alive->GetPointer(0) + n, 1);
-  next->GetPointData()->AddArray(alive);
+  auto aliveArray = Flags("Alive", n, 1);
+  std::copy(alive.begin(), alive.end(), aliveArray->GetPointer(0));
+  next->GetPointData()->AddArray(aliveArray);
   auto frozenArray = Flags("Frozen", n, 0);
-  std::copy(frozenFlags.begin(), frozenFlags.end(), frozenArray->GetPointer(0));
+  for (vtkIdType i = 0; i < old; ++i)
+  {
+    frozenArray->SetValue(i, frozen && frozen->GetComponent(i, 0) != 0.0 ? 1 : 0);
+  }
   next->GetPointData()->AddArray(frozenArray);
   vtkPointCloudUtilities::GenerateVertexCells(next);
   return next;
@@ -333,7 +395,7 @@ int vtkIterativeConsolidation::RequestData(
     }
     else
     {
-      particles = NextParticles(particles, points, pass - 1);
+      particles = NextParticles(particles, points, pass - 1, h, this->WakeFactor * h);
     }
     lap(WLOP_STAGE);
     if (this->CheckAbort())
@@ -551,6 +613,7 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepulsionIterations: " << this->RepulsionIterations << "\n";
   os << indent << "EnableOutlierRemoval: " << (this->EnableOutlierRemoval ? "On" : "Off") << "\n";
   os << indent << "EnableRepulsion: " << (this->EnableRepulsion ? "On" : "Off") << "\n";
+  os << indent << "WakeFactor: " << this->WakeFactor << "\n";
   os << indent << "TargetSpacing: " << this->TargetSpacing << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "StopFraction: " << this->StopFraction << "\n";

@@ -137,6 +137,16 @@ public:
 
   ///@{
   /**
+   * Pass k >= 1: the particles of earlier passes within WakeFactor x h of a point merged in pass
+   * k - 1 are Alive again (0: only the particles drawn from the merged points are). Default 2,
+   * range [0, 10].
+   */
+  vtkSetClampMacro(WakeFactor, double, 0.0, 10.0);
+  vtkGetMacro(WakeFactor, double);
+  ///@}
+
+  ///@{
+  /**
    * Spacing of the consolidated output (world units); 0 = automatic, the mean nearest-neighbour
    * distance of the cleaned input. Default 0.
    */
@@ -203,6 +213,7 @@ protected:
   int RepulsionIterations = 40;
   vtkTypeBool EnableOutlierRemoval = true;
   vtkTypeBool EnableRepulsion = true;
+  double WakeFactor = 2.0;
   double TargetSpacing = 0.0;
   int MaximumNumberOfIterations = 10;
   double StopFraction = 0.005;

@@ -136,6 +136,8 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
   --repulsion-iterations N  repulsion iterations per pass (default 40)
   --passes N         maximum number of passes (default 10)
   --stop F           stop when a pass merges fewer than F x the particles (default 0.005)
+  --wake F           later passes also move the particles within F x h of the points merged
+                     in the pass before (default 2; 0: only the particles drawn from them)
   --frozen NAME      input array whose nonzero points never move (thin features)
   --no-outliers      skip the outlier removal
   --no-repulsion     skip the repulsion (no hole filling: the paper's Fig. 2 top row)
@@ -631,6 +633,7 @@ int RunCommand(const Arguments& args)
     static_cast<int>(args.Integer("repulsion-iterations", 40, 0, 10000)));
   consolidation->SetMaximumNumberOfIterations(static_cast<int>(args.Integer("passes", 10, 1, 100)));
   consolidation->SetStopFraction(args.Double("stop", 0.005, 0.0, 1.0));
+  consolidation->SetWakeFactor(args.Double("wake", 2.0, 0.0, 10.0));
   if (args.Has("frozen"))
   {
     consolidation->SetFrozenArrayName(args.String("frozen", "").c_str());
@@ -833,7 +836,8 @@ int main(int argc, char** argv)
     { "run",
       { RunCommand,
         { "output", "reference", "mode", "spacing", "fraction", "mu", "radius", "wlop-iterations",
-          "repulsion-iterations", "passes", "stop", "frozen", "seed", "particles-out", "samples" },
+          "repulsion-iterations", "passes", "stop", "wake", "frozen", "seed", "particles-out",
+          "samples" },
         { "no-outliers", "no-repulsion" }, RunUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };

@@ -6,6 +6,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointCloudQuality.h"
 #include "vtkPointCloudUtilities.h"
@@ -14,11 +15,13 @@
 #include "vtkPolyData.h"
 #include "vtkSampleShapeSource.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVirtualScanner.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -74,6 +77,20 @@ void Print(const char* label, vtkPointCloudQuality* q)
             << 100 * q->GetHoleFill() << " %, NN CV " << q->GetUniformityCV() << "\n";
 }
 
+// Points of `pd` inside the axis-aligned box (xmin, xmax, ymin, ymax, zmin, zmax).
+vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
+{
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    pd->GetPoint(i, x);
+    count += x[0] > box[0] && x[0] < box[1] && x[1] > box[2] && x[1] < box[3] && x[2] > box[4] &&
+      x[2] < box[5];
+  }
+  return count;
+}
+
 } // namespace
 
 // The main job: a 200k-point two-view scan of the two legs, depth noise 0.2 %, 2 % outliers,
@@ -111,6 +128,14 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
   EXPECT_GE(q->GetCompleteness(1), 0.97);
   EXPECT_GE(q->GetHoleFill(), 0.8);
   EXPECT_LE(q->GetUniformityCV(), 0.2);
+  // The legs stay apart: the extrapolation fills the hidden inner sides of the legs without
+  // bridging the gap between them (vtkSampleShapeSource: leg surfaces at |x| = 0.05 from the
+  // feet up to the crotch arch near z = 0.75). A sheet across the gap would put thousands of
+  // points into this box; measured: 2 (seed 3) and 1 (seed 1), stray particles of box outliers
+  // the mean-shift test kept (the raw scan has 49 points there).
+  const vtkIdType inGap = CountInBox(out, { -0.035, 0.035, -0.12, 0.12, 0.05, 0.6 });
+  std::cout << "points in the gap between the legs: " << inGap << "\n";
+  EXPECT_LE(inGap, 5);
 
   // Field data: one entry per pass.
   vtkFieldData* fd = out->GetFieldData();
@@ -126,6 +151,39 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
   const auto without = Evaluate(consolidation->GetOutput(), scan);
   Print("none     ", without);
   EXPECT_LT(without->GetHoleFill(), 0.5 * q->GetHoleFill());
+}
+
+// A later pass adds the points merged in the pass before as particles, and many of them are
+// particles the repulsion carried into a gap (the up-sampling's output holds the particles):
+// those must not be added twice. Copies move as one, were merged again, and with the dead
+// particles near the front woken they doubled every pass until a particle's 20 nearest were all
+// its copies (no normal; the trefoil run stopped in pass 5 with a zero normal).
+TEST(IterativeConsolidation, NoParticleIsACopyOfAnother)
+{
+  const Scan scan = MakeScan("twolegs", 20000, 0.01);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  consolidation->SetMaximumNumberOfIterations(3);
+  consolidation->SetStopFraction(0.0);
+  ErrorCounter errors(consolidation);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  ASSERT_GE(consolidation->GetNumberOfIterationsRun(), 2);
+  ASSERT_GT(consolidation->GetNumberOfMergedPoints(), 0);
+  vtkPolyData* particles = consolidation->GetOutput(1);
+  ASSERT_GT(particles->GetNumberOfPoints(), 100);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(particles);
+  locator->BuildLocator();
+  vtkNew<vtkIdList> ids;
+  const double tolerance = 1e-6 * consolidation->GetComputedSupportRadius();
+  vtkIdType copies = 0;
+  for (vtkIdType i = 0; i < particles->GetNumberOfPoints(); ++i)
+  {
+    locator->FindPointsWithinRadius(tolerance, particles->GetPoint(i), ids);
+    copies += ids->GetNumberOfIds() > 1;
+  }
+  EXPECT_EQ(copies, 0);
 }
 
 TEST(IterativeConsolidation, AugmentedKeepsTheInputInliers)
