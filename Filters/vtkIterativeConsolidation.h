@@ -6,9 +6,11 @@
  * pipeline of the module's filters (each with SetContainerAlgorithm(this), so abort passes
  * through), pass after pass (docs/ALGORITHM.md, "The loop"):
  * 1. particles: pass 0 draws ParticleFraction of the points P and relaxes them by WLOP
- *    (vtkWLOPFilter); a later pass keeps the particles it has (not Alive: they stay and repel) and
- *    adds, Alive, one particle per point merged in the previous pass (not relaxed again: see
- *    docs/ALGORITHM.md);
+ *    (vtkWLOPFilter); a later pass keeps the particles it has and adds, Alive, one particle per
+ *    point merged in the previous pass (not relaxed again: see docs/ALGORITHM.md; a merged point
+ *    that is a particle, carried into a gap by the repulsion, makes that particle Alive instead of
+ *    a copy). Of the particles it keeps, those within WakeFactor x h of a point merged in the
+ *    previous pass are Alive again (the front of the extrapolation); the others stay and repel;
  * 2. pass 0 only, with EnableOutlierRemoval: the mean-shift outlier test on the particles
  *    (vtkMeanShiftOutlierRemoval), then every point of P farther than h from the up-sampled clean
  *    particles leaves P (vtkConsolidationSelection, RemoveFar);

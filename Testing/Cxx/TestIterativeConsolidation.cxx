@@ -95,11 +95,12 @@ vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
 
 // The main job: a 200k-point two-view scan of the two legs, depth noise 0.2 %, 2 % outliers,
 // against the targets: residue <= 0.1 %, accuracy <= 0.1 %, NN CV <= 0.2, hole fill
-// >= 0.8, completeness(1 %) >= 0.97. Measured (seed 3, 3 passes): accuracy mean 0.061 % of the
-// diagonal (raw 0.214 %), residue 0.036 % (raw 1.69 %), completeness(1 %) 98.8 % (raw 90.7 %),
-// hole fill 89.0 %, NN CV 0.158 (raw 1.15); without the repulsion the hole fill is 3.5 %. The
-// residue depends on the scan: 0.23 % on the demo's (seed 1), where the extrapolation of the
-// sides of the legs by spheres goes farther from the true cylinders (docs/ALGORITHM.md).
+// >= 0.8, completeness(1 %) >= 0.97. Measured (seed 3, 3 passes, WakeFactor 2): accuracy mean
+// 0.070 % of the diagonal (raw 0.214 %), residue 0.007 % (raw 1.69 %), completeness(1 %) 99.99 %
+// (raw 90.7 %), hole fill 99.9 %, NN CV 0.157 (raw 1.15); without the repulsion the hole fill is
+// 3.5 %. On the demo's scan (seed 1): residue 0.027 %, hole fill 99.9 %, completeness 99.98 %.
+// Before the dead particles near the front were woken (and merged particles were copied): seed
+// 3 residue 0.036 %, hole fill 89.0 %; seed 1 residue 0.228 %, hole fill 93.8 %.
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -151,6 +152,37 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
   const auto without = Evaluate(consolidation->GetOutput(), scan);
   Print("none     ", without);
   EXPECT_LT(without->GetHoleFill(), 0.5 * q->GetHoleFill());
+}
+
+// The trefoil-knot tube (radius 0.25), two views, 2 % outliers, seed 3: the case that does NOT
+// reach the targets yet. With the paper's 5 % particles h = 0.198 is 0.8 x the tube
+// radius, so the APSS spheres and one-rings span the tube, and the extrapolation bulges out of
+// it: measured (default WakeFactor 2, 10 passes, merging 270-550 points in every pass) residue
+// 22.7 %, accuracy mean 0.97 %, completeness(1 %) 92.0 %, hole fill 58.3 %, NN CV 0.179; with
+// WakeFactor 0 residue 5.8 %, completeness 89.6 %, hole fill 50.3 % (raw: residue 1.8 %,
+// completeness 88 %). The thresholds below are the measured level with a margin, a regression
+// guard, not the targets (residue <= 0.1 %, completeness >= 97 %, hole fill >= 80 %). The run
+// must also finish: before the copies fix it stopped in pass 5 on a zero normal.
+TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
+{
+  const Scan scan = MakeScan("trefoil", 200000, 0.02);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  ErrorCounter errors(consolidation);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  vtkPolyData* out = consolidation->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), scan.Points->GetNumberOfPoints() / 2);
+  const auto q = Evaluate(out, scan);
+  Print("trefoil  ", q);
+  std::cout << "passes " << consolidation->GetNumberOfIterationsRun() << ", h "
+            << consolidation->GetComputedSupportRadius() << "\n";
+  EXPECT_LT(q->GetAccuracyMedian(), 0.0015);
+  EXPECT_LT(q->GetAccuracyMean(), 0.013);
+  EXPECT_LT(q->GetOutlierResidue(), 0.26);
+  EXPECT_GE(q->GetCompleteness(1), 0.90);
+  EXPECT_GE(q->GetHoleFill(), 0.53);
+  EXPECT_LE(q->GetUniformityCV(), 0.21);
 }
 
 // A later pass adds the points merged in the pass before as particles, and many of them are
