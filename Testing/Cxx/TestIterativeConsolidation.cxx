@@ -6,6 +6,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointCloudQuality.h"
 #include "vtkPointCloudUtilities.h"
@@ -14,11 +15,13 @@
 #include "vtkPolyData.h"
 #include "vtkSampleShapeSource.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVirtualScanner.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -74,15 +77,30 @@ void Print(const char* label, vtkPointCloudQuality* q)
             << 100 * q->GetHoleFill() << " %, NN CV " << q->GetUniformityCV() << "\n";
 }
 
+// Points of `pd` inside the axis-aligned box (xmin, xmax, ymin, ymax, zmin, zmax).
+vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
+{
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    pd->GetPoint(i, x);
+    count += x[0] > box[0] && x[0] < box[1] && x[1] > box[2] && x[1] < box[3] && x[2] > box[4] &&
+      x[2] < box[5];
+  }
+  return count;
+}
+
 } // namespace
 
 // The main job: a 200k-point two-view scan of the two legs, depth noise 0.2 %, 2 % outliers,
 // against the targets: residue <= 0.1 %, accuracy <= 0.1 %, NN CV <= 0.2, hole fill
-// >= 0.8, completeness(1 %) >= 0.97. Measured (seed 3, 3 passes): accuracy mean 0.061 % of the
-// diagonal (raw 0.214 %), residue 0.036 % (raw 1.69 %), completeness(1 %) 98.8 % (raw 90.7 %),
-// hole fill 89.0 %, NN CV 0.158 (raw 1.15); without the repulsion the hole fill is 3.5 %. The
-// residue depends on the scan: 0.23 % on the demo's (seed 1), where the extrapolation of the
-// sides of the legs by spheres goes farther from the true cylinders (docs/ALGORITHM.md).
+// >= 0.8, completeness(1 %) >= 0.97. Measured (seed 3, 3 passes, WakeFactor 2): accuracy mean
+// 0.070 % of the diagonal (raw 0.214 %), residue 0.007 % (raw 1.69 %), completeness(1 %) 99.99 %
+// (raw 90.7 %), hole fill 99.9 %, NN CV 0.157 (raw 1.15); without the repulsion the hole fill is
+// 3.5 %. On the demo's scan (seed 1): residue 0.027 %, hole fill 99.9 %, completeness 99.98 %.
+// Before the dead particles near the front were woken (and merged particles were copied): seed
+// 3 residue 0.036 %, hole fill 89.0 %; seed 1 residue 0.228 %, hole fill 93.8 %.
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -111,6 +129,14 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
   EXPECT_GE(q->GetCompleteness(1), 0.97);
   EXPECT_GE(q->GetHoleFill(), 0.8);
   EXPECT_LE(q->GetUniformityCV(), 0.2);
+  // The legs stay apart: the extrapolation fills the hidden inner sides of the legs without
+  // bridging the gap between them (vtkSampleShapeSource: leg surfaces at |x| = 0.05 from the
+  // feet up to the crotch arch near z = 0.75). A sheet across the gap would put thousands of
+  // points into this box; measured: 2 (seed 3) and 1 (seed 1), stray particles of box outliers
+  // the mean-shift test kept (the raw scan has 49 points there).
+  const vtkIdType inGap = CountInBox(out, { -0.035, 0.035, -0.12, 0.12, 0.05, 0.6 });
+  std::cout << "points in the gap between the legs: " << inGap << "\n";
+  EXPECT_LE(inGap, 5);
 
   // Field data: one entry per pass.
   vtkFieldData* fd = out->GetFieldData();
@@ -126,6 +152,70 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
   const auto without = Evaluate(consolidation->GetOutput(), scan);
   Print("none     ", without);
   EXPECT_LT(without->GetHoleFill(), 0.5 * q->GetHoleFill());
+}
+
+// The trefoil-knot tube (radius 0.25), two views, 2 % outliers, seed 3: the case that does NOT
+// reach the targets yet. With the paper's 5 % particles h = 0.198 is 0.8 x the tube
+// radius, so the APSS spheres and one-rings span the tube, and the extrapolation bulges out of
+// it: measured (default WakeFactor 2, 10 passes, merging 270-550 points in every pass) residue
+// 22.7 %, accuracy mean 0.97 %, completeness(1 %) 92.0 %, hole fill 58.3 %, NN CV 0.179; with
+// WakeFactor 0 residue 5.8 %, completeness 89.6 %, hole fill 50.3 % (raw: residue 1.8 %,
+// completeness 88 %). The thresholds below are the measured level with a margin, a regression
+// guard, not the targets (residue <= 0.1 %, completeness >= 97 %, hole fill >= 80 %). The run
+// must also finish: before the copies fix it stopped in pass 5 on a zero normal.
+TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
+{
+  const Scan scan = MakeScan("trefoil", 200000, 0.02);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  ErrorCounter errors(consolidation);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  vtkPolyData* out = consolidation->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), scan.Points->GetNumberOfPoints() / 2);
+  const auto q = Evaluate(out, scan);
+  Print("trefoil  ", q);
+  std::cout << "passes " << consolidation->GetNumberOfIterationsRun() << ", h "
+            << consolidation->GetComputedSupportRadius() << "\n";
+  EXPECT_LT(q->GetAccuracyMedian(), 0.0015);
+  EXPECT_LT(q->GetAccuracyMean(), 0.013);
+  EXPECT_LT(q->GetOutlierResidue(), 0.26);
+  EXPECT_GE(q->GetCompleteness(1), 0.90);
+  EXPECT_GE(q->GetHoleFill(), 0.53);
+  EXPECT_LE(q->GetUniformityCV(), 0.21);
+}
+
+// A later pass adds the points merged in the pass before as particles, and many of them are
+// particles the repulsion carried into a gap (the up-sampling's output holds the particles):
+// those must not be added twice. Copies move as one, were merged again, and with the dead
+// particles near the front woken they doubled every pass until a particle's 20 nearest were all
+// its copies (no normal; the trefoil run stopped in pass 5 with a zero normal).
+TEST(IterativeConsolidation, NoParticleIsACopyOfAnother)
+{
+  const Scan scan = MakeScan("twolegs", 20000, 0.01);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  consolidation->SetMaximumNumberOfIterations(3);
+  consolidation->SetStopFraction(0.0);
+  ErrorCounter errors(consolidation);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  ASSERT_GE(consolidation->GetNumberOfIterationsRun(), 2);
+  ASSERT_GT(consolidation->GetNumberOfMergedPoints(), 0);
+  vtkPolyData* particles = consolidation->GetOutput(1);
+  ASSERT_GT(particles->GetNumberOfPoints(), 100);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(particles);
+  locator->BuildLocator();
+  vtkNew<vtkIdList> ids;
+  const double tolerance = 1e-6 * consolidation->GetComputedSupportRadius();
+  vtkIdType copies = 0;
+  for (vtkIdType i = 0; i < particles->GetNumberOfPoints(); ++i)
+  {
+    locator->FindPointsWithinRadius(tolerance, particles->GetPoint(i), ids);
+    copies += ids->GetNumberOfIds() > 1;
+  }
+  EXPECT_EQ(copies, 0);
 }
 
 TEST(IterativeConsolidation, AugmentedKeepsTheInputInliers)
