@@ -537,6 +537,16 @@ int vtkIterativeConsolidation::RequestData(
     {
       break;
     }
+    if (pass + 1 == passes && this->StopFraction > 0.0)
+    {
+      // On a closed, well sampled surface the fronts meet within a few passes; one still merging
+      // after the last pass is, in our measurements, a front extrapolated off a feature thinner
+      // than about 2h (the trefoil tube: error growing by ~1 % of the diagonal per pass).
+      vtkWarningMacro("the holes' fronts still grew in pass "
+        << passes << " (" << merged << " points merged): parts thinner than about 2 x h = " << 2 * h
+        << " may have been extrapolated off the surface; use a smaller SupportRadius or "
+           "ParticleFraction, fewer passes, or freeze the thin parts (FrozenArrayName)");
+    }
   }
 
   // --- Outputs.

@@ -155,6 +155,17 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="WakeFactor" command="SetWakeFactor" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>
+          In passes after the first, the particles within this multiple of the support radius of a
+          point merged in the pass before move again, so the front of each hole keeps advancing.
+          0 moves only the particles drawn from merged points. Lower it on thin features (tubes
+          thinner than about twice the support radius), where a wide wake carries the front off
+          the surface.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="ComputedParticleFraction" command="GetComputedParticleFraction" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The particle fraction the last update used.</Documentation>
@@ -206,6 +217,7 @@
         <Property name="WLOPIterations"/>
         <Property name="RepulsionIterations"/>
         <Property name="StopFraction"/>
+        <Property name="WakeFactor"/>
       </PropertyGroup>
 
       <OutputPort name="Consolidated" index="0"/>

@@ -10,17 +10,18 @@
 namespace pcc::testing
 {
 
-/// Counts the ErrorEvents of one VTK object (which also keeps them off the console).
+/// Counts the ErrorEvents (or other events, e.g. WarningEvent) of one VTK object, which also
+/// keeps them off the console.
 struct ErrorCounter
 {
   int Count = 0;
   vtkNew<vtkCallbackCommand> Command;
-  explicit ErrorCounter(vtkObject* observed)
+  explicit ErrorCounter(vtkObject* observed, unsigned long event = vtkCommand::ErrorEvent)
   {
     this->Command->SetClientData(this);
     this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void*)
       { ++static_cast<ErrorCounter*>(self)->Count; });
-    observed->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    observed->AddObserver(event, this->Command);
   }
 };
 

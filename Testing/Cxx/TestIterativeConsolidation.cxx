@@ -109,7 +109,9 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 
   vtkNew<vtkIterativeConsolidation> consolidation;
   consolidation->SetInputData(scan.Points);
+  ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
   consolidation->Update();
+  EXPECT_EQ(warnings.Count, 0) << "the fronts converge here: no runaway warning";
   vtkPolyData* out = consolidation->GetOutput();
   ASSERT_GT(out->GetNumberOfPoints(), scan.Points->GetNumberOfPoints() / 2);
   EXPECT_EQ(out->GetNumberOfVerts(), out->GetNumberOfPoints());
@@ -169,8 +171,11 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   vtkNew<vtkIterativeConsolidation> consolidation;
   consolidation->SetInputData(scan.Points);
   ErrorCounter errors(consolidation);
+  ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
   consolidation->Update();
   EXPECT_EQ(errors.Count, 0);
+  // The user is told: the fronts still grow in the last pass.
+  EXPECT_EQ(warnings.Count, 1);
   vtkPolyData* out = consolidation->GetOutput();
   ASSERT_GT(out->GetNumberOfPoints(), scan.Points->GetNumberOfPoints() / 2);
   const auto q = Evaluate(out, scan);
