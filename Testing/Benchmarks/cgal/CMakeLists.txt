@@ -1,4 +1,5 @@
-# Bench-only peers: CGAL's WLOP and its jet normals + MST orientation, built by scripts/bench when
+# Bench-only peers: CGAL's WLOP, its jet normals + MST orientation and its whole chain (outliers,
+# WLOP, normals, orientation, edge-aware up-sampling), built by scripts/bench when
 # libcgal-dev is installed. A project of its own so that CGAL never becomes a dependency of the
 # module, the tests or CI.
 cmake_minimum_required(VERSION 3.16)
@@ -19,3 +20,5 @@ add_executable(cgal_wlop cgal_wlop.cxx)
 target_link_libraries(cgal_wlop PRIVATE CGAL::CGAL CGAL::TBB_support)
 add_executable(cgal_normals cgal_normals.cxx)
 target_link_libraries(cgal_normals PRIVATE CGAL::CGAL CGAL::TBB_support CGAL::Eigen3_support)
+add_executable(cgal_pipeline cgal_pipeline.cxx)
+target_link_libraries(cgal_pipeline PRIVATE CGAL::CGAL CGAL::TBB_support CGAL::Eigen3_support)
