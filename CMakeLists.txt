@@ -38,6 +38,10 @@ set(pcc_vtk_components
 # ... and those the command-line tool adds (PNG rendering).
 set(pcc_cli_components ImagingCore IOGeometry IOImage RenderingCore RenderingFreeType RenderingOpenGL2)
 
+# The installed CMake package: find_package(PointCloudConsolidation) in other projects.
+set(pcc_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/PointCloudConsolidation")
+string(REPLACE ";" " " pcc_vtk_component_words "${pcc_vtk_components}")
+
 if (PCC_USE_PARAVIEW)
   find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
   # ParaView's config imports VTK but not the rendering modules' own dependencies (X11, GLEW, ...).
@@ -53,18 +57,30 @@ if (PCC_USE_PARAVIEW)
     RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
-    TARGET PointCloudConsolidation_plugins)
+    TARGET PointCloudConsolidation_plugins
+    # Installs the module target and headers (PointCloudConsolidationPlugin-targets.cmake).
+    INSTALL_EXPORT PointCloudConsolidation
+    CMAKE_DESTINATION "${pcc_cmake_destination}")
   # paraview_plugin_build puts the module's library next to the plugin.
   set(pcc_module_library_dir
     "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/PointCloudConsolidationPlugin")
+  set(pcc_export PointCloudConsolidationPlugin)
+  # Its VTK alone: the whole of ParaView would need every package it was built with (HDF5, ...).
+  set(pcc_config_dependency
+    "find_dependency(VTK COMPONENTS ${pcc_vtk_component_words} PATHS \"${VTK_DIR}\" NO_DEFAULT_PATH)")
 else ()
   find_package(VTK REQUIRED COMPONENTS ${pcc_vtk_components} ${pcc_cli_components})
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
     REQUEST_MODULES PointCloudConsolidation
     PROVIDES_MODULES pcc_modules)
-  vtk_module_build(MODULES ${pcc_modules} INSTALL_HEADERS ON)
+  vtk_module_build(MODULES ${pcc_modules} INSTALL_HEADERS ON
+    PACKAGE PointCloudConsolidation
+    INSTALL_EXPORT PointCloudConsolidation
+    CMAKE_DESTINATION "${pcc_cmake_destination}")
   set(pcc_module_library_dir "${CMAKE_INSTALL_LIBDIR}")
+  set(pcc_export PointCloudConsolidation)
+  set(pcc_config_dependency "find_dependency(VTK COMPONENTS ${pcc_vtk_component_words})")
 endif ()
 
 # Python wrapping: `from pointcloudconsolidation import vtkIterativeConsolidation` in pvpython and
@@ -95,8 +111,23 @@ if (PCC_WRAP_PYTHON)
     DESTINATION "${PCC_PYTHON_DESTINATION}/pointcloudconsolidation" COMPONENT python)
 endif ()
 
-add_subdirectory(Examples)
+file(RELATIVE_PATH pcc_config_to_plugin "/${pcc_cmake_destination}" "/${pcc_module_library_dir}")
+configure_file(cmake/PointCloudConsolidationConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${pcc_cmake_destination}/PointCloudConsolidationConfig.cmake" @ONLY)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${pcc_cmake_destination}/PointCloudConsolidationConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${pcc_cmake_destination}/PointCloudConsolidationConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${pcc_cmake_destination}/PointCloudConsolidationConfigVersion.cmake"
+  DESTINATION "${pcc_cmake_destination}" COMPONENT development)
+
+# Before Examples/: it has a test too.
 if (BUILD_TESTING)
   enable_testing()
+endif ()
+add_subdirectory(Examples)
+if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
