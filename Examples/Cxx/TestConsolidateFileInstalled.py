@@ -1,6 +1,7 @@
 """The C++ example Examples/Cxx/Consolidate, built against the INSTALLED module, on a small scan.
 
-1. installs this build tree into a fresh temporary prefix (cmake --install);
+1. installs this build tree into a fresh temporary prefix (cmake --install); the installed
+   `consolidate` must run;
 2. configures and builds the example as a project of its own, finding the module only through
    find_package(PointCloudConsolidation) with CMAKE_PREFIX_PATH = that prefix;
 3. runs it on a 6000-point XYZ scan of the two-legged shape (made by the build tree's
@@ -34,6 +35,8 @@ def run(*command, expect=0):
 
 
 run(cmake, "--install", build_dir, "--prefix", prefix)
+# The installed tool finds the module's library (installed next to the plugin) by itself.
+run(os.path.join(prefix, "bin", "consolidate"), "scan", "--help")
 config = [os.path.join(d, f) for d, _, files in os.walk(prefix) for f in files
           if f == "PointCloudConsolidationConfig.cmake"]
 assert len(config) == 1, config
