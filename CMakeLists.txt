@@ -111,7 +111,7 @@ if (PCC_WRAP_PYTHON)
     DESTINATION "${PCC_PYTHON_DESTINATION}/pointcloudconsolidation" COMPONENT python)
 endif ()
 
-file(RELATIVE_PATH pcc_config_to_plugin "/${pcc_cmake_destination}" "/${pcc_module_library_dir}")
+file(RELATIVE_PATH pcc_config_to_library "/${pcc_cmake_destination}" "/${pcc_module_library_dir}")
 configure_file(cmake/PointCloudConsolidationConfig.cmake.in
   "${CMAKE_BINARY_DIR}/${pcc_cmake_destination}/PointCloudConsolidationConfig.cmake" @ONLY)
 include(CMakePackageConfigHelpers)

@@ -41,8 +41,10 @@ config = [os.path.join(d, f) for d, _, files in os.walk(prefix) for f in files
           if f == "PointCloudConsolidationConfig.cmake"]
 assert len(config) == 1, config
 # Only the prefix: a stale build tree or /usr/local must not be what the example finds.
-run(cmake, "-S", source, "-B", example_build, "-DCMAKE_BUILD_TYPE=Release",
-    "-DCMAKE_PREFIX_PATH=" + prefix, "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF")
+out = run(cmake, "-S", source, "-B", example_build, "-DCMAKE_BUILD_TYPE=Release",
+          "-DCMAKE_PREFIX_PATH=" + prefix, "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF")
+library_dir = out.split("library and plugin in ")[1].split()[0]
+assert os.path.isfile(os.path.join(library_dir, "libPointCloudConsolidation.so")), library_dir
 with open(os.path.join(example_build, "CMakeCache.txt")) as f:
     found = [line.strip() for line in f if line.startswith("PointCloudConsolidation_DIR")]
 assert found and found[0].endswith(os.path.dirname(config[0])), (found, config)

@@ -12,6 +12,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 # Brings the module's target and the VTK (ParaView's, for a plugin build) it was built against.
 find_package(PointCloudConsolidation REQUIRED)
+message(STATUS "PointCloudConsolidation: library and plugin in ${PointCloudConsolidation_LIBRARY_DIR}")
 
 add_executable(ConsolidateFile ConsolidateFile.cxx)
 target_link_libraries(ConsolidateFile PRIVATE PointCloudConsolidation)
