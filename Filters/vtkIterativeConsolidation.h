@@ -20,12 +20,13 @@
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
  * 6. merge: every up-sampled point with no point of P within L_pnt/2 joins P
  *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
- * It stops when a pass merges fewer than StopFraction x |particles| points, or after
- * MaximumNumberOfIterations passes.
+ * It stops when a pass merges nothing or fewer than StopFraction x |particles| points, or after
+ * MaximumNumberOfIterations passes; it warns when the last pass still merged that many (a front
+ * still growing: on parts thinner than about 2h it leaves the surface).
  *
  * Output 0 (OutputMode Consolidated, the default): all final particles up-sampled to
- * TargetSpacing (0: the mean nearest-neighbour distance of the cleaned input), with Normals,
- * Inserted (0 for particles, 1 for refined points), Iteration and vertex cells: denoised, uniform,
+ * TargetSpacing (0: automatic, see there), with Normals, Inserted (0 for particles, 1 for refined
+ * points), Iteration (-1 for particles, 0 for refined points) and vertex cells: denoised, uniform,
  * outlier-free. OutputMode Augmented: P at the end, the input's inliers untouched (their point data
  * kept) plus the merged points, with Inserted and Iteration (-1 for input points). Output 1: the
  * final particles with Normals, Alive and Frozen.
@@ -149,8 +150,10 @@ public:
 
   ///@{
   /**
-   * Spacing of the consolidated output (world units); 0 = automatic, the mean nearest-neighbour
-   * distance of the cleaned input. Default 0.
+   * Spacing of the consolidated output (world units); 0 = automatic: the particles' mean
+   * nearest-neighbour spacing x sqrt(particles / cleaned input points), the spacing at which the
+   * particles' surface holds as many points as the cleaned input (the refinement goes in steps of
+   * sqrt 3, so the output ends with one to three times as many). Default 0.
    */
   vtkSetClampMacro(TargetSpacing, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TargetSpacing, double);
@@ -159,7 +162,8 @@ public:
   ///@{
   /**
    * Maximum number of passes (default 10, range [1, 100]) and the stop rule: a pass that merges
-   * fewer than StopFraction x |particles| points is the last (default 0.005, range [0, 1]).
+   * fewer than StopFraction x |particles| points, or none, is the last (default 0.005, range
+   * [0, 1]).
    */
   vtkSetClampMacro(MaximumNumberOfIterations, int, 1, 100);
   vtkGetMacro(MaximumNumberOfIterations, int);

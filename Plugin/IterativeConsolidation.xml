@@ -48,9 +48,10 @@
       <DoubleVectorProperty name="TargetSpacing" command="SetTargetSpacing" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Spacing of the Consolidated output in world units; 0 = automatic, the mean nearest-neighbour
-          distance of the cleaned input (the output then has about as many points as the inliers).
-          Larger gives fewer points. Used in Consolidated mode only.
+          Spacing of the Consolidated output in world units; 0 = automatic, the spacing at which the
+          particles' surface holds as many points as the cleaned input (the refinement goes in steps
+          of sqrt 3, so the output has one to three times as many points as the inliers). Larger
+          gives fewer points. Used in Consolidated mode only.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutputMode" value="0"/>
@@ -150,8 +151,8 @@
       <DoubleVectorProperty name="StopFraction" command="SetStopFraction" number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          A pass that merges fewer than this fraction of the number of particles is the last. 0 runs
-          all Maximum Number Of Iterations passes.
+          A pass that merges fewer than this fraction of the number of particles is the last; a pass
+          that merges nothing always is. 0 stops only then (or after Maximum Number Of Iterations).
         </Documentation>
       </DoubleVectorProperty>
 
