@@ -1,11 +1,13 @@
 #include "vtkAPSSRepulsion.h"
 
+#include "BucketPoints.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointCloudUtilities.h"
 #include "vtkPointData.h"
@@ -13,23 +15,50 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
-#include "vtkStaticPointLocator.h"
 
 #include "Kernels/APSS.h"
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/Repulsion.h"
 #include "Kernels/Statistics.h"
 #include "Kernels/WLOP.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkAPSSRepulsion);
+
+namespace
+{
+
+// The surface candidates near a point of a repulsion step: the copy gathered around the
+// particle while the point stays within the margin of it, else a walk of the buckets. Both list
+// the points within h in increasing sorted index, so a fit sums them in the same order.
+struct SurfaceCandidates
+{
+  const pcc::GatheredPoints* Gathered; // nullptr: walk
+  pcc::BucketedPoints::Candidates Walk;
+
+  template<typename F>
+  void operator()(F&& f) const
+  {
+    if (this->Gathered)
+    {
+      (*this->Gathered)(f);
+    }
+    else
+    {
+      this->Walk(f);
+    }
+  }
+};
+
+} // namespace
 
 //------------------------------------------------------------------------------
 int vtkAPSSRepulsion::FillInputPortInformation(int, vtkInformation* info)
@@ -145,47 +174,89 @@ int vtkAPSSRepulsion::RequestData(
                                                      : pcc::RepulsionAngleMode::AsPrinted;
   settings.NumberOfProjections = this->NumberOfProjections;
 
-  // --- The iterations: Jacobi, every move from the previous positions and normals.
+  // --- The iterations: Jacobi, every move from the previous positions and normals. Every
+  // neighbour sum walks the buckets of the points sorted by a locator's buckets
+  // (Kernels/BucketedPoints.h), in sorted order: the sums do not depend on the threads.
   std::vector<double> next(particles.size());
   std::vector<double> nextNormals(normals.size());
-  std::vector<double> density(static_cast<std::size_t>(n));
   std::vector<unsigned char> moved(static_cast<std::size_t>(n), 0);
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
-  vtkSMPThreadLocalObject<vtkIdList> localCandidates;
-  vtkSMPThreadLocalObject<vtkIdList> localSurfaceIds;
-  vtkSMPThreadLocalObject<vtkIdList> localSurfaceCandidates;
   const double cutoff = pcc::WLOPCutoff(h);
   // The surface the particles move along: the APSS of the particles as they come in (see
-  // Kernels/Repulsion.h for why it must not follow them).
+  // Kernels/Repulsion.h for why it must not follow them), sorted once.
   std::vector<double> surface = particles;
-  const std::vector<double> surfaceNormals = normals;
-  vtkSmartPointer<vtkPolyData> surfaceSet = vtkPointCloudUtilities::WrapCoordinates(surface);
-  vtkNew<vtkStaticPointLocator> surfaceLocator;
-  surfaceLocator->SetDataSet(surfaceSet);
-  surfaceLocator->BuildLocator();
-  // Larger than a move of the AS_PRINTED reading (at most Lavg / (2 pi) = h / (4 pi) with the
-  // automatic h) and most of ARC_LENGTH's (mu x the cut-off = 0.34 h at most); farther moves
-  // query again.
-  const double margin = 0.25 * h;
+  // Buckets of h / 2: a gather of radius 1.1 h reads at most 6 x 6 rows of them.
+  const pcc::BucketedPoints surfaceGrid = pcc::BucketPoints(surface, 0.5 * h);
+  std::vector<double> surfaceNormals(normals.size());
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    std::copy_n(&normals[3 * surfaceGrid.Ids[s]], 3, &surfaceNormals[3 * s]);
+  }
+  // Larger than a move of the AS_PRINTED reading (at most Lavg / (2 pi) = h / (4 pi) = 0.08 h
+  // with the automatic h, before a projection of a small fraction of that): the fit and the
+  // projections of a step read the surface points within h + margin of the particle, gathered
+  // once; a point farther than the margin (ARC_LENGTH's larger moves) walks the buckets again.
+  // A larger margin only makes every fit visit more points that get no weight.
+  const double margin = 0.1 * h;
+  vtkIdType movable = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    movable += alive[i] && !frozen[i];
+  }
+  std::vector<double> density(static_cast<std::size_t>(n));
+  std::vector<double> sortedNormals(normals.size());
+  // Which particles' densities a step reads: those within the cut-off of a movable one (all of
+  // them when every particle moves; in a later pass of the consolidation only a few do).
+  std::unique_ptr<std::atomic<unsigned char>[]> needed(
+    movable < n ? new std::atomic<unsigned char>[static_cast<std::size_t>(n)] : nullptr);
+  vtkSMPThreadLocal<pcc::GatheredPoints> localGathered;
   this->UpdateProgress(0.0);
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
-    vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(particles);
-    vtkNew<vtkStaticPointLocator> locator;
-    locator->SetDataSet(set);
-    locator->BuildLocator();
-
+    const pcc::BucketedPoints grid = pcc::BucketPoints(particles, 0.25 * cutoff);
+    const double cutoff2 = cutoff * cutoff;
+    if (needed)
+    {
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType s = begin; s < end; ++s)
+          {
+            needed[s].store(0, std::memory_order_relaxed);
+          }
+        });
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType s = begin; s < end; ++s)
+          {
+            const vtkIdType i = grid.Ids[s];
+            if (!alive[i] || frozen[i])
+            {
+              continue;
+            }
+            const double* x = &grid.Coordinates[3 * s];
+            grid.Near(x, cutoff)(
+              [&](std::int64_t q, const double* p)
+              {
+                if (pcc::detail::Distance2(x, p) < cutoff2)
+                {
+                  needed[q].store(1, std::memory_order_relaxed);
+                }
+              });
+          }
+        });
+    }
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
-        vtkIdList* ids = localIds.Local();
-        for (vtkIdType q = begin; q < end; ++q)
+        for (vtkIdType s = begin; s < end; ++s)
         {
-          locator->FindPointsWithinRadius(cutoff, &particles[3 * q], ids);
-          density[q] = pcc::WLOPDensity(&particles[3 * q], q,
-            pcc::Neighbors(particles.data(), ids->GetPointer(0),
-              static_cast<std::size_t>(ids->GetNumberOfIds())),
-            h);
+          std::copy_n(&normals[3 * grid.Ids[s]], 3, &sortedNormals[3 * s]);
+          if (!needed || needed[s].load(std::memory_order_relaxed))
+          {
+            const double* x = &grid.Coordinates[3 * s];
+            density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h);
+          }
         }
       });
 
@@ -194,40 +265,17 @@ int vtkAPSSRepulsion::RequestData(
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
-        vtkIdList* candidates = localCandidates.Local();
-        vtkIdList* list = localIds.Local();
-        vtkIdList* surfaceCandidates = localSurfaceCandidates.Local();
-        vtkIdList* surfaceList = localSurfaceIds.Local();
+        pcc::GatheredPoints& gathered = localGathered.Local();
         double& maximumMove = localMaximumMove.Local();
         vtkIdType& stuck = localStuck.Local();
         const double* anchor = nullptr;
-        // The fit and the projections all happen within a short distance of the particle: one
-        // query of radius h + margin at the particle serves every point within the margin
-        // (the kernels give the extra candidates no weight, and the locator lists the ones
-        // within h in the same order either way, so the sums are unchanged).
-        const auto neighbors = [&](const double* y, const vtkIdType*& ids) -> std::size_t
+        const auto surfaceAt = [&](const double* y)
         {
-          vtkIdList* source = candidates;
-          if (pcc::detail::Distance2(y, anchor) > margin * margin)
-          {
-            locator->FindPointsWithinRadius(h, y, list);
-            source = list;
-          }
-          ids = source->GetPointer(0);
-          return static_cast<std::size_t>(source->GetNumberOfIds());
+          return SurfaceCandidates{ pcc::detail::Distance2(y, anchor) <= margin * margin ? &gathered
+                                                                                         : nullptr,
+            surfaceGrid.Near(y, h) };
         };
-        const auto surfaceNeighbors = [&](const double* y, const vtkIdType*& ids) -> std::size_t
-        {
-          vtkIdList* source = surfaceCandidates;
-          if (pcc::detail::Distance2(y, anchor) > margin * margin)
-          {
-            surfaceLocator->FindPointsWithinRadius(h, y, surfaceList);
-            source = surfaceList;
-          }
-          ids = source->GetPointer(0);
-          return static_cast<std::size_t>(source->GetNumberOfIds());
-        };
-        for (vtkIdType i = begin; i < end; ++i)
+        for (vtkIdType s = begin; s < end; ++s)
         {
           if (vtkPointCloudUtilities::IsDesignatedThread())
           {
@@ -237,6 +285,7 @@ int vtkAPSSRepulsion::RequestData(
           {
             return;
           }
+          const vtkIdType i = grid.Ids[s];
           double* y = &next[3 * i];
           double* m = &nextNormals[3 * i];
           if (!alive[i] || frozen[i])
@@ -245,12 +294,11 @@ int vtkAPSSRepulsion::RequestData(
             std::copy_n(&normals[3 * i], 3, m);
             continue;
           }
-          anchor = &particles[3 * i];
-          locator->FindPointsWithinRadius(h + margin, anchor, candidates);
-          surfaceLocator->FindPointsWithinRadius(h + margin, anchor, surfaceCandidates);
+          anchor = &grid.Coordinates[3 * s];
+          gathered.Gather(surfaceGrid, anchor, h + margin);
           const pcc::RepulsionOutcome outcome =
-            pcc::RepulsionStep<vtkIdType>(i, particles.data(), normals.data(), density.data(),
-              neighbors, surface.data(), surfaceNormals.data(), surfaceNeighbors, settings, y, m);
+            pcc::RepulsionStep(s, grid.Coordinates.data(), sortedNormals.data(), density.data(),
+              grid.Near(anchor, cutoff), surfaceNormals.data(), surfaceAt, settings, y, m);
           if (outcome == pcc::RepulsionOutcome::Degenerate)
           {
             ++stuck;
@@ -259,8 +307,7 @@ int vtkAPSSRepulsion::RequestData(
           {
             moved[i] = 1;
           }
-          maximumMove =
-            std::max(maximumMove, std::sqrt(pcc::detail::Distance2(&particles[3 * i], y)));
+          maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(anchor, y)));
         }
       });
     if (this->CheckAbort())

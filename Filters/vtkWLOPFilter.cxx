@@ -1,5 +1,7 @@
 #include "vtkWLOPFilter.h"
 
+#include "BucketPoints.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
@@ -75,74 +77,6 @@ std::vector<double> Gather(const std::vector<double>& points, const std::vector<
     std::copy_n(&points[3 * ids[i]], 3, &gathered[3 * i]);
   }
   return gathered;
-}
-
-// The points `xyz` sorted into the buckets of a vtkStaticPointLocator with buckets of about
-// `size` (at most 4 per point), ids sorted within each bucket so the order does not depend on the
-// locator's sort.
-pcc::BucketedPoints Bucket(std::vector<double>& xyz, double size)
-{
-  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
-  double bounds[6];
-  set->GetBounds(bounds);
-  double divisions[3];
-  double total = 1.0;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    divisions[axis] = std::max(1.0, std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / size));
-    total *= divisions[axis];
-  }
-  const double cap = 4.0 * std::max<double>(n, 1000.0);
-  const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
-  int requested[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    requested[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
-  }
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(set);
-  locator->AutomaticOff();
-  locator->SetDivisions(requested);
-  locator->BuildLocator();
-
-  pcc::BucketedPoints grid;
-  locator->GetDivisions(grid.Divisions);
-  const double* origin = locator->GetBounds();
-  const double* spacing = locator->GetSpacing();
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    grid.Origin[axis] = origin[2 * axis];
-    grid.InverseSpacing[axis] = spacing[axis] > 0.0 ? 1.0 / spacing[axis] : 0.0;
-  }
-  const vtkIdType buckets =
-    static_cast<vtkIdType>(grid.Divisions[0]) * grid.Divisions[1] * grid.Divisions[2];
-  grid.Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
-  for (vtkIdType b = 0; b < buckets; ++b)
-  {
-    grid.Offsets[b + 1] = grid.Offsets[b] + locator->GetNumberOfPointsInBucket(b);
-  }
-  grid.Ids.resize(static_cast<std::size_t>(n));
-  grid.Coordinates.resize(3 * static_cast<std::size_t>(n));
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
-  vtkSMPTools::For(0, buckets,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkIdList* ids = localIds.Local();
-      for (vtkIdType b = begin; b < end; ++b)
-      {
-        locator->GetBucketIds(b, ids);
-        vtkIdType* first = ids->GetPointer(0);
-        std::sort(first, first + ids->GetNumberOfIds());
-        for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
-        {
-          const std::int64_t s = grid.Offsets[b] + m;
-          grid.Ids[s] = first[m];
-          std::copy_n(&xyz[3 * first[m]], 3, &grid.Coordinates[3 * s]);
-        }
-      }
-    });
-  return grid;
 }
 
 } // namespace
@@ -248,7 +182,7 @@ int vtkWLOPFilter::RequestData(
       std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
       if (radius > 0.0)
       {
-        const pcc::BucketedPoints grid = Bucket(points, 0.5 * radius);
+        const pcc::BucketedPoints grid = pcc::BucketPoints(points, 0.5 * radius);
         const double r2 = radius * radius;
         vtkSMPTools::For(0, numberOfPoints,
           [&](vtkIdType begin, vtkIdType end)
@@ -302,7 +236,7 @@ int vtkWLOPFilter::RequestData(
   const double cutoff = pcc::WLOPCutoff(h);
 
   // --- The input density v_j, once, in the bucket order of the input points.
-  const pcc::BucketedPoints inputGrid = Bucket(points, 0.25 * cutoff);
+  const pcc::BucketedPoints inputGrid = pcc::BucketPoints(points, 0.25 * cutoff);
   std::vector<double> inputDensity;
   if (this->UseInputDensity)
   {
@@ -341,7 +275,7 @@ int vtkWLOPFilter::RequestData(
     pcc::BucketedPoints particleGrid;
     if (mu > 0.0)
     {
-      particleGrid = Bucket(particles, 0.25 * cutoff);
+      particleGrid = pcc::BucketPoints(particles, 0.25 * cutoff);
       vtkSMPTools::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
         {

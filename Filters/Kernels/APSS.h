@@ -36,16 +36,18 @@
 // fit with it would rest on the query particle and its few nearest neighbours, and amplify their
 // noise.
 //
-// Sums run in the order of the neighbour list, so a result depends only on the data and that
-// order, never on threads.
+// Sums run in the order of the candidate list (an id list or a bucket walk, as the WLOP kernels
+// take them), so a result depends only on the data and that order, never on threads.
 #ifndef pcc_APSS_h
 #define pcc_APSS_h
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace pcc
 {
@@ -77,6 +79,22 @@ inline double APSSWeight(double r2, double h2)
   const double t2 = t * t;
   return t2 * t2;
 }
+
+namespace detail
+{
+/// APSSWeight with the reciprocal 1 / h^2 precomputed (a product instead of a division in the
+/// fits' inner loops; equal to APSSWeight to rounding).
+inline double APSSWeightScaled(double r2, double h2, double inverseH2)
+{
+  if (!(r2 < h2))
+  {
+    return 0.0;
+  }
+  const double t = std::max(1.0 - r2 * inverseH2, 0.0);
+  const double t2 = t * t;
+  return t2 * t2;
+}
+} // namespace detail
 
 /// What a fit found.
 enum class APSSShape
@@ -216,39 +234,44 @@ inline APSSFitResult DegenerateFit(APSSDegeneracy why, int numberOfPoints, const
 } // namespace detail
 
 /**
- * Fit the algebraic sphere at query point q to the entries of `ids` (`count` indices into the
- * xyz triples `points` and their unit `normals`), weighted by APSSWeight with support radius
- * h > 0 (entries at h or farther get no weight). See the file comment for the formulas, the
- * plane case and the degenerate cases.
+ * Fit the algebraic sphere at query point q to the oriented points that `candidates` lists: a
+ * callable `candidates(f)` calling f(index, xyz pointer) once per candidate in a fixed order (as
+ * the WLOP kernels take them: pcc::Neighbors over an id list, or a bucket walk of
+ * Kernels/BucketedPoints.h), with the unit normal of candidate `index` at normals + 3 index.
+ * Weighted by APSSWeight with support radius h > 0: candidates at h or farther get no weight, so
+ * a list may hold far points. See the file comment for the formulas, the plane case and the
+ * degenerate cases.
  */
-template<typename Index>
-APSSFitResult APSSFit(const double q[3], const double* points, const double* normals,
-  const Index* ids, std::size_t count, double h)
+template<typename Candidates>
+APSSFitResult APSSFit(
+  const double q[3], const Candidates& candidates, const double* normals, double h)
 {
   const double h2 = h * h;
+  const double inverseH2 = 1.0 / h2;
 
   // Pass 1: total weight, weighted centroid and mean normal (local coordinates).
   double weight = 0.0;
   double ybar[3] = { 0.0, 0.0, 0.0 };
   double nbar[3] = { 0.0, 0.0, 0.0 };
   int used = 0;
-  for (std::size_t k = 0; k < count; ++k)
-  {
-    const double* p = points + 3 * ids[k];
-    const double* n = normals + 3 * ids[k];
-    const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
-    const double w = APSSWeight(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2);
-    if (w > 0.0)
+  candidates(
+    [&](std::int64_t k, const double* p)
     {
-      ++used;
-      weight += w;
-      for (int c = 0; c < 3; ++c)
+      const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
+      const double w =
+        detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
+      if (w > 0.0)
       {
-        ybar[c] += w * y[c];
-        nbar[c] += w * n[c];
+        const double* n = normals + 3 * k;
+        ++used;
+        weight += w;
+        for (int c = 0; c < 3; ++c)
+        {
+          ybar[c] += w * y[c];
+          nbar[c] += w * n[c];
+        }
       }
-    }
-  }
+    });
   if (used < APSSMinimumPoints)
   {
     return detail::DegenerateFit(APSSDegeneracy::TooFewPoints, used, q);
@@ -262,19 +285,28 @@ APSSFitResult APSSFit(const double q[3], const double* points, const double* nor
   // Pass 2: the weighted covariance about the centroid and the normal-position correlation.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   double correlation = 0.0;
-  for (std::size_t k = 0; k < count; ++k)
-  {
-    const double* p = points + 3 * ids[k];
-    const double* n = normals + 3 * ids[k];
-    const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
-    const double w = APSSWeight(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2);
-    if (w > 0.0)
+  candidates(
+    [&](std::int64_t k, const double* p)
     {
-      const Eigen::Vector3d d(y[0] - ybar[0], y[1] - ybar[1], y[2] - ybar[2]);
-      covariance.noalias() += w * d * d.transpose();
-      correlation += w * (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]);
-    }
-  }
+      const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
+      const double w =
+        detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
+      if (w > 0.0)
+      {
+        const double* n = normals + 3 * k;
+        const double d[3] = { y[0] - ybar[0], y[1] - ybar[1], y[2] - ybar[2] };
+        // The lower triangle only: the eigen solver reads no more.
+        for (int a = 0; a < 3; ++a)
+        {
+          const double wd = w * d[a];
+          for (int b = 0; b <= a; ++b)
+          {
+            covariance(a, b) += wd * d[b];
+          }
+        }
+        correlation += w * (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]);
+      }
+    });
   covariance /= weight;
   correlation /= weight;
   const double variance = covariance.trace(); // sum w |y - ybar|^2 / W
@@ -364,27 +396,24 @@ APSSFitResult APSSFit(const double q[3], const double* points, const double* nor
 }
 
 /**
- * Project x onto the APSS of the oriented points (`points`, `normals`, xyz triples) by iterating
- * fit and project: fit at the current position, move to the closest point of the fitted sphere
- * or plane, at most `iterations` times, stopping early once a step moves by `tolerance` or less
- * (0: always `iterations` steps). `neighbors(const double y[3], const Index*& ids)` returns the
- * number of candidate ids near y (at least those closer than h) and points `ids` at them.
+ * Project x onto the APSS of oriented points by iterating fit and project: fit at the current
+ * position, move to the closest point of the fitted sphere or plane, at most `iterations` times,
+ * stopping early once a step moves by `tolerance` or less (0: always `iterations` steps).
+ * `candidatesAt(const double y[3])` returns the candidates near y (at least those closer than h)
+ * as APSSFit takes them, indices into the unit `normals`.
  *
  * Returns true with the projected point in `result` (and the last fit in `lastFit` when given);
  * false when a fit along the way is degenerate or a projection undefined, with `result` = x: a
  * point is never left half-way. iterations = 0 returns x and true without fitting.
  */
-template<typename Index, typename NeighborQuery>
-bool APSSProject(const double x[3], const double* points, const double* normals,
-  NeighborQuery&& neighbors, double h, int iterations, double tolerance, double result[3],
-  APSSFitResult* lastFit = nullptr)
+template<typename CandidatesAt>
+bool APSSProject(const double x[3], const double* normals, CandidatesAt&& candidatesAt, double h,
+  int iterations, double tolerance, double result[3], APSSFitResult* lastFit = nullptr)
 {
   double y[3] = { x[0], x[1], x[2] };
   for (int step = 0; step < iterations; ++step)
   {
-    const Index* ids = nullptr;
-    const std::size_t count = neighbors(y, ids);
-    const APSSFitResult fit = APSSFit(y, points, normals, ids, count, h);
+    const APSSFitResult fit = APSSFit(y, candidatesAt(y), normals, h);
     double z[3];
     if (!fit.Project(y, z))
     {

@@ -15,6 +15,8 @@
 #define pcc_BucketedPoints_h
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -108,6 +110,50 @@ struct BucketedPoints
     const double low = this->Origin[axis] + i * size;
     const double gap = std::max({ low - x, x - (low + size), 0.0 });
     return std::max(gap - 1e-6 * size, 0.0);
+  }
+};
+
+/**
+ * The candidates of one walk copied out: the sorted indices and coordinates of the points within
+ * a radius, in the walk's order (increasing sorted index). A filter gathers once around a
+ * particle and walks the copy several times (the APSS fits and projections of a repulsion step,
+ * which all stay close to it); any point within a smaller ball around a nearby centre is among
+ * them, in the same order as a walk of the buckets for that ball would visit it, so the kernels'
+ * sums are the same either way. Reusable scratch (one per thread).
+ */
+struct GatheredPoints
+{
+  std::vector<std::int64_t> Ids;
+  std::vector<double> Coordinates;
+
+  /// Replace the contents by the points of `grid` within `radius` of x.
+  void Gather(const BucketedPoints& grid, const double x[3], double radius)
+  {
+    this->Ids.clear();
+    this->Coordinates.clear();
+    const double r2 = radius * radius;
+    grid.Near(x, radius)(
+      [&](std::int64_t s, const double* p)
+      {
+        const double dx = p[0] - x[0];
+        const double dy = p[1] - x[1];
+        const double dz = p[2] - x[2];
+        if (dx * dx + dy * dy + dz * dz <= r2)
+        {
+          this->Ids.push_back(s);
+          this->Coordinates.insert(this->Coordinates.end(), p, p + 3);
+        }
+      });
+  }
+
+  /// The candidate walker: f(sorted index, xyz pointer) for every gathered point.
+  template<typename F>
+  void operator()(F&& f) const
+  {
+    for (std::size_t k = 0; k < this->Ids.size(); ++k)
+    {
+      f(this->Ids[k], this->Coordinates.data() + 3 * k);
+    }
   }
 };
 

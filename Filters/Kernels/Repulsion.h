@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace pcc
 {
@@ -90,22 +91,23 @@ inline void RotateAboutAxis(const double v[3], const double axis[3], double angl
 
 /**
  * One repulsion step of particle `self` among the particles (xyz triples `particles`, unit
- * `normals`, WLOP densities `density` = w_q, all at the previous step). `neighbors(const double
- * y[3], const Index*& ids)` returns the number of candidate particle ids near y (at least those
- * closer than the WLOP cut-off; the particle itself may be among them) and points `ids` at them.
- * The APSS the particle moves along is the one of `surfacePoints` with `surfaceNormals`, whose
- * candidates `surfaceNeighbors` lists likewise (at least those closer than SupportRadius): the
- * caller passes the particles as they were before its first step, so that the surface stays put
- * while the particles move on it (fitted to the moving particles instead, it drifts like an
- * iterated smoothing: on a two-view scan of the two-legged shape the median distance of the
- * particles to the true surface grew from 0.012 % to 0.14 % of the diagonal in 40 steps).
+ * `normals`, WLOP densities `density` = w_q, all at the previous step, indexed like the
+ * candidates). `neighbors` lists the candidate particles near it as the WLOP kernels take them
+ * (at least those closer than the WLOP cut-off; the particle itself may be among them).
+ * The APSS the particle moves along is the one of the oriented points that
+ * `surfaceAt(const double y[3])` lists near y (at least those closer than SupportRadius; indices
+ * into the unit `surfaceNormals`, as APSSFit takes them): the caller passes the particles as
+ * they were before its first step, so that the surface stays put while the particles move on it
+ * (fitted to the moving particles instead, it drifts like an iterated smoothing: on a two-view
+ * scan of the two-legged shape the median distance of the particles to the true surface grew
+ * from 0.012 % to 0.14 % of the diagonal in 40 steps).
  * Writes the new position and unit normal (the old ones unless the outcome is Moved).
  */
-template<typename Index, typename NeighborQuery, typename SurfaceQuery>
-RepulsionOutcome RepulsionStep(Index self, const double* particles, const double* normals,
-  const double* density, NeighborQuery&& neighbors, const double* surfacePoints,
-  const double* surfaceNormals, SurfaceQuery&& surfaceNeighbors, const RepulsionSettings& settings,
-  double result[3], double resultNormal[3])
+template<typename Particles, typename SurfaceAt>
+RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const double* normals,
+  const double* density, const Particles& neighbors, const double* surfaceNormals,
+  SurfaceAt&& surfaceAt, const RepulsionSettings& settings, double result[3],
+  double resultNormal[3])
 {
   const double* x = particles + 3 * self;
   const double* n = normals + 3 * self;
@@ -116,11 +118,8 @@ RepulsionOutcome RepulsionStep(Index self, const double* particles, const double
   }
   const double h = settings.SupportRadius;
 
-  const Index* ids = nullptr;
-  const std::size_t count = neighbors(x, ids);
   double l[3];
-  if (!WLOPRepulsion(
-        x, self, Neighbors(particles, ids, count), density, h, settings.RepulsionMu, l))
+  if (!WLOPRepulsion(x, self, neighbors, density, h, settings.RepulsionMu, l))
   {
     return RepulsionOutcome::NoRepulsion;
   }
@@ -133,9 +132,7 @@ RepulsionOutcome RepulsionStep(Index self, const double* particles, const double
     return RepulsionOutcome::NoRepulsion;
   }
 
-  const Index* surfaceIds = nullptr;
-  const std::size_t surfaceCount = surfaceNeighbors(x, surfaceIds);
-  const APSSFitResult fit = APSSFit(x, surfacePoints, surfaceNormals, surfaceIds, surfaceCount, h);
+  const APSSFitResult fit = APSSFit(x, surfaceAt(x), surfaceNormals, h);
   double moved[3];
   if (fit.Shape == APSSShape::Sphere)
   {
@@ -178,8 +175,8 @@ RepulsionOutcome RepulsionStep(Index self, const double* particles, const double
 
   double projected[3];
   APSSFitResult last = fit;
-  if (!APSSProject<Index>(moved, surfacePoints, surfaceNormals, surfaceNeighbors, h,
-        settings.NumberOfProjections, 0.0, projected, &last))
+  if (!APSSProject(
+        moved, surfaceNormals, surfaceAt, h, settings.NumberOfProjections, 0.0, projected, &last))
   {
     return RepulsionOutcome::Degenerate;
   }

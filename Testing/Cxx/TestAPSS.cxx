@@ -3,6 +3,7 @@
 // neighbourhoods, and the projection of off-surface points by iterated fit and project.
 #include "Kernels/APSS.h"
 #include "Kernels/Random.h"
+#include "Kernels/WLOP.h"
 
 #include <gtest/gtest.h>
 
@@ -92,14 +93,16 @@ void ExpectFinite(const pcc::APSSFitResult& fit)
   }
 }
 
-// A neighbour query over all points of `cloud` (the fit's weights drop the far ones).
+// Every point of `cloud` as the fit's candidates (its weights drop the far ones).
+pcc::IdNeighbors<int> All(const OrientedPoints& cloud)
+{
+  return pcc::Neighbors(cloud.Points.data(), cloud.Ids.data(), cloud.Ids.size());
+}
+
+// The same candidates wherever the projection is (for APSSProject).
 auto AllPoints(const OrientedPoints& cloud)
 {
-  return [&cloud](const double*, const int*& ids) -> std::size_t
-  {
-    ids = cloud.Ids.data();
-    return cloud.Ids.size();
-  };
+  return [&cloud](const double*) { return All(cloud); };
 }
 
 } // namespace
@@ -148,8 +151,7 @@ TEST(APSS, ExactSpheresAnyRadiusAnyCentre)
               q[c] = test.Center[c] + (1.0 + offset) * test.Radius * axis[c];
             }
             const double h = 2.5 * test.Radius;
-            const pcc::APSSFitResult fit = pcc::APSSFit(
-              q, cloud.Points.data(), cloud.Normals.data(), cloud.Ids.data(), cloud.Ids.size(), h);
+            const pcc::APSSFitResult fit = pcc::APSSFit(q, All(cloud), cloud.Normals.data(), h);
             ASSERT_EQ(fit.Shape, pcc::APSSShape::Sphere)
               << "R " << test.Radius << " cap " << capAngle;
             EXPECT_EQ(fit.Degeneracy, pcc::APSSDegeneracy::None);
@@ -207,8 +209,7 @@ TEST(APSS, PlanesGivePlanes)
       }
       const double q[3] = { origin[0] + 0.05 * n[0], origin[1] + 0.05 * n[1],
         origin[2] + 0.05 * n[2] };
-      const pcc::APSSFitResult fit = pcc::APSSFit(
-        q, cloud.Points.data(), cloud.Normals.data(), cloud.Ids.data(), cloud.Ids.size(), 1.0);
+      const pcc::APSSFitResult fit = pcc::APSSFit(q, All(cloud), cloud.Normals.data(), 1.0);
       ASSERT_EQ(fit.Shape, pcc::APSSShape::Plane) << "far " << far << " Uq " << fit.Uq;
       for (int c = 0; c < 3; ++c)
       {
@@ -257,8 +258,7 @@ TEST(APSS, NoisySphereWithinTheNoise)
     cloud.Add(p, n);
   }
   const double q[3] = { center[0], center[1], center[2] + 1.0 };
-  const pcc::APSSFitResult fit = pcc::APSSFit(
-    q, cloud.Points.data(), cloud.Normals.data(), cloud.Ids.data(), cloud.Ids.size(), 1.5);
+  const pcc::APSSFitResult fit = pcc::APSSFit(q, All(cloud), cloud.Normals.data(), 1.5);
   ASSERT_EQ(fit.Shape, pcc::APSSShape::Sphere);
   std::cout << "noisy sphere: centre error " << Distance(fit.Center, center) << ", radius error "
             << fit.Radius - 1.0 << " (sigma " << sigma << ")\n";
@@ -273,8 +273,7 @@ TEST(APSS, DegenerateNeighbourhoodsAreReported)
   const auto check =
     [&](const OrientedPoints& cloud, double h, pcc::APSSDegeneracy expected, const char* what)
   {
-    const pcc::APSSFitResult fit = pcc::APSSFit(
-      q, cloud.Points.data(), cloud.Normals.data(), cloud.Ids.data(), cloud.Ids.size(), h);
+    const pcc::APSSFitResult fit = pcc::APSSFit(q, All(cloud), cloud.Normals.data(), h);
     EXPECT_EQ(fit.Shape, pcc::APSSShape::Degenerate) << what;
     EXPECT_EQ(fit.Degeneracy, expected) << what;
     EXPECT_FALSE(fit.IsValid()) << what;
@@ -334,8 +333,7 @@ TEST(APSS, DegenerateNeighbourhoodsAreReported)
   OrientedPoints nanNormal = SphereCap(q, 0.5, up, 0.5, 20, 1.0, 5);
   nanNormal.Normals[4] = std::numeric_limits<double>::quiet_NaN();
   const double onSphere[3] = { 0.0, 0.0, 0.5 };
-  pcc::APSSFitResult fit = pcc::APSSFit(onSphere, nanNormal.Points.data(), nanNormal.Normals.data(),
-    nanNormal.Ids.data(), nanNormal.Ids.size(), 1.0);
+  pcc::APSSFitResult fit = pcc::APSSFit(onSphere, All(nanNormal), nanNormal.Normals.data(), 1.0);
   EXPECT_EQ(fit.Shape, pcc::APSSShape::Degenerate);
   EXPECT_EQ(fit.Degeneracy, pcc::APSSDegeneracy::NotFinite);
   ExpectFinite(fit);
@@ -343,8 +341,7 @@ TEST(APSS, DegenerateNeighbourhoodsAreReported)
   // A NaN coordinate is at no finite distance: it gets no weight, the others still fit.
   OrientedPoints nanPoint = SphereCap(q, 0.5, up, 0.5, 20, 1.0, 5);
   nanPoint.Points[4] = std::numeric_limits<double>::quiet_NaN();
-  fit = pcc::APSSFit(onSphere, nanPoint.Points.data(), nanPoint.Normals.data(), nanPoint.Ids.data(),
-    nanPoint.Ids.size(), 1.0);
+  fit = pcc::APSSFit(onSphere, All(nanPoint), nanPoint.Normals.data(), 1.0);
   EXPECT_EQ(fit.Shape, pcc::APSSShape::Sphere);
   EXPECT_EQ(fit.NumberOfPoints, 19);
   EXPECT_NEAR(fit.Radius, 0.5, 1e-12);
@@ -366,8 +363,8 @@ TEST(APSS, ProjectionLandsOnTheSphere)
     const double x[3] = { center[0] + r * d[0], center[1] + r * d[1], center[2] + r * d[2] };
     double y[3];
     pcc::APSSFitResult last;
-    ASSERT_TRUE(pcc::APSSProject<int>(x, cloud.Points.data(), cloud.Normals.data(),
-      AllPoints(cloud), 0.5 * radius, 10, 1e-14, y, &last));
+    ASSERT_TRUE(pcc::APSSProject(
+      x, cloud.Normals.data(), AllPoints(cloud), 0.5 * radius, 10, 1e-14, y, &last));
     EXPECT_NEAR(Distance(y, center), radius, 1e-9 * radius);
     // Along the radius: the closest point.
     for (int c = 0; c < 3; ++c)
@@ -420,13 +417,11 @@ TEST(APSS, ProjectionOntoACurvedNonSphericalSurface)
     const double scale = random.Uniform(0.97, 1.03);
     const double x[3] = { scale * axes[0] * d[0], scale * axes[1] * d[1], scale * axes[2] * d[2] };
     double y[3];
-    ASSERT_TRUE(pcc::APSSProject<int>(
-      x, cloud.Points.data(), cloud.Normals.data(), AllPoints(cloud), h, 20, 1e-12, y));
+    ASSERT_TRUE(pcc::APSSProject(x, cloud.Normals.data(), AllPoints(cloud), h, 20, 1e-12, y));
     worst = std::max(worst, std::abs(offSurface(y)));
     // A fixed point: projecting again barely moves it.
     double z[3];
-    ASSERT_TRUE(pcc::APSSProject<int>(
-      y, cloud.Points.data(), cloud.Normals.data(), AllPoints(cloud), h, 1, 0.0, z));
+    ASSERT_TRUE(pcc::APSSProject(y, cloud.Normals.data(), AllPoints(cloud), h, 1, 0.0, z));
     EXPECT_LT(Distance(y, z), 1e-6 * h);
   }
   std::cout << "ellipsoid: largest |F| after projection " << worst << " (h " << h << ")\n";
@@ -445,8 +440,8 @@ TEST(APSS, ProjectionReportsFailureAndKeepsThePoint)
   const double x[3] = { 0.1, 0.2, 0.3 };
   double y[3] = { -1.0, -1.0, -1.0 };
   pcc::APSSFitResult last;
-  EXPECT_FALSE(pcc::APSSProject<int>(x, identical.Points.data(), identical.Normals.data(),
-    AllPoints(identical), 1.0, 3, 0.0, y, &last));
+  EXPECT_FALSE(
+    pcc::APSSProject(x, identical.Normals.data(), AllPoints(identical), 1.0, 3, 0.0, y, &last));
   EXPECT_EQ(last.Degeneracy, pcc::APSSDegeneracy::Coincident);
   for (int c = 0; c < 3; ++c)
   {

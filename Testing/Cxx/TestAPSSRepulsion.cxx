@@ -278,7 +278,7 @@ PlaneFigures MeasurePlane(vtkPolyData* pd, const PlaneFrame& frame)
   return figures;
 }
 
-// A neighbour query over all entries (the kernels drop the far ones by weight).
+// All entries as the kernels' candidates (they drop the far ones by weight).
 struct AllParticles
 {
   std::vector<int> Ids;
@@ -290,10 +290,14 @@ struct AllParticles
       this->Ids[i] = static_cast<int>(i);
     }
   }
-  std::size_t operator()(const double*, const int*& ids) const
+  pcc::IdNeighbors<int> Of(const double* xyz) const
   {
-    ids = this->Ids.data();
-    return this->Ids.size();
+    return pcc::Neighbors(xyz, this->Ids.data(), this->Ids.size());
+  }
+  /// The same candidates wherever the query is (the surface of RepulsionStep).
+  auto At(const double* xyz) const
+  {
+    return [this, xyz](const double*) { return this->Of(xyz); };
   }
 };
 
@@ -385,9 +389,9 @@ TEST(RepulsionKernel, SphereStepTurnsAlongTheGreatCircle)
       settings.AngleMode = mode;
       double y[3];
       double m[3];
-      ASSERT_EQ(
-        pcc::RepulsionStep<int>(0, sphere.Points.data(), sphere.Normals.data(), density.data(), all,
-          sphere.Points.data(), sphere.Normals.data(), all, settings, y, m),
+      ASSERT_EQ(pcc::RepulsionStep(0, sphere.Points.data(), sphere.Normals.data(), density.data(),
+                  all.Of(sphere.Points.data()), sphere.Normals.data(), all.At(sphere.Points.data()),
+                  settings, y, m),
         pcc::RepulsionOutcome::Moved);
       const double expected = std::min(length, averageSpacing) / pcc::RepulsionAngleDivisor(mode);
       const double pole[3] = { 0.0, 0.0, 1.0 };
@@ -433,8 +437,8 @@ TEST(RepulsionKernel, PlaneStepMovesAlongTheTangent)
     settings.AngleMode = mode;
     double y[3];
     double m[3];
-    ASSERT_EQ(pcc::RepulsionStep<int>(0, points.data(), normals.data(), density.data(), all,
-                points.data(), normals.data(), all, settings, y, m),
+    ASSERT_EQ(pcc::RepulsionStep(0, points.data(), normals.data(), density.data(),
+                all.Of(points.data()), normals.data(), all.At(points.data()), settings, y, m),
       pcc::RepulsionOutcome::Moved);
     EXPECT_NEAR(y[0], l[0] / pcc::RepulsionAngleDivisor(mode), 1e-15);
     EXPECT_NEAR(y[1], 0.0, 1e-15);
@@ -456,8 +460,8 @@ TEST(RepulsionKernel, StaysWithoutRepulsionOrWithADegenerateFit)
     const std::vector<double> normals = { 0, 0, 1, 0, 0, 1, 0, 0, 1 };
     const AllParticles all(3);
     const std::vector<double> density = Densities(points, all, 0.2);
-    EXPECT_EQ(pcc::RepulsionStep<int>(0, points.data(), normals.data(), density.data(), all,
-                points.data(), normals.data(), all, settings, y, m),
+    EXPECT_EQ(pcc::RepulsionStep(0, points.data(), normals.data(), density.data(),
+                all.Of(points.data()), normals.data(), all.At(points.data()), settings, y, m),
       pcc::RepulsionOutcome::NoRepulsion);
     EXPECT_EQ(y[0], 0.0);
     EXPECT_EQ(m[2], 1.0);
@@ -473,8 +477,8 @@ TEST(RepulsionKernel, StaysWithoutRepulsionOrWithADegenerateFit)
     }
     const AllParticles all(6);
     const std::vector<double> density = Densities(points, all, 0.2);
-    EXPECT_EQ(pcc::RepulsionStep<int>(0, points.data(), normals.data(), density.data(), all,
-                points.data(), normals.data(), all, settings, y, m),
+    EXPECT_EQ(pcc::RepulsionStep(0, points.data(), normals.data(), density.data(),
+                all.Of(points.data()), normals.data(), all.At(points.data()), settings, y, m),
       pcc::RepulsionOutcome::Degenerate);
     EXPECT_EQ(y[0], 0.0);
     EXPECT_EQ(y[1], 0.0);
@@ -643,6 +647,118 @@ TEST(APSSRepulsion, DeadAndFrozenParticlesDoNotMove)
   std::printf("masks: %d kept, %d of %lld free particles moved\n", kept, moved,
     static_cast<long long>(n) - kept);
   EXPECT_GT(moved, 100);
+}
+
+TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
+{
+  // The filter's bucket walks and gathered surface neighbourhoods against the kernel over every
+  // particle as candidates, two Jacobi iterations on the fixed incoming surface: the same
+  // positions to rounding. ARC_LENGTH moves farther than the gather's margin (the fallback walk);
+  // the masks leave a minority movable (the densities of only their neighbours are computed).
+  const auto check = [](vtkPolyData* cloud, double h, double lavg, int mode, bool masked)
+  {
+    const vtkIdType n = cloud->GetNumberOfPoints();
+    std::vector<unsigned char> movable(static_cast<std::size_t>(n), 1);
+    vtkNew<vtkPolyData> input;
+    input->ShallowCopy(cloud);
+    if (masked)
+    {
+      vtkNew<vtkUnsignedCharArray> alive;
+      alive->SetName("Alive");
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        movable[i] = i % 4 == 0 ? 1 : 0;
+        alive->InsertNextValue(movable[i]);
+      }
+      input->GetPointData()->AddArray(alive);
+    }
+    vtkNew<vtkAPSSRepulsion> repulsion;
+    repulsion->SetInputData(input);
+    repulsion->SetSupportRadius(h);
+    repulsion->SetAverageSpacing(lavg);
+    repulsion->SetAngleMode(mode);
+    repulsion->SetNumberOfIterations(2);
+    repulsion->Update();
+    ASSERT_EQ(repulsion->GetOutput()->GetNumberOfPoints(), n);
+
+    std::vector<double> xyz = PointsOf(cloud);
+    std::vector<double> normals(xyz.size());
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      cloud->GetPointData()->GetNormals()->GetTuple(i, &normals[3 * i]);
+      const double length = vtkMath::Norm(&normals[3 * i]);
+      for (int c = 0; c < 3; ++c)
+      {
+        normals[3 * i + c] /= length;
+      }
+    }
+    const std::vector<double> surface = xyz;
+    const std::vector<double> surfaceNormals = normals;
+    const AllParticles all(static_cast<std::size_t>(n));
+    pcc::RepulsionSettings settings;
+    settings.SupportRadius = h;
+    settings.RepulsionMu = repulsion->GetRepulsionMu();
+    settings.AverageSpacing = lavg;
+    settings.AngleMode = mode == vtkAPSSRepulsion::ARC_LENGTH ? pcc::RepulsionAngleMode::ArcLength
+                                                              : pcc::RepulsionAngleMode::AsPrinted;
+    settings.NumberOfProjections = repulsion->GetNumberOfProjections();
+    for (int iteration = 0; iteration < 2; ++iteration)
+    {
+      const std::vector<double> density = Densities(xyz, all, h);
+      std::vector<double> next = xyz;
+      std::vector<double> nextNormals = normals;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (movable[i])
+        {
+          pcc::RepulsionStep(i, xyz.data(), normals.data(), density.data(), all.Of(xyz.data()),
+            surfaceNormals.data(), all.At(surface.data()), settings, &next[3 * i],
+            &nextNormals[3 * i]);
+        }
+      }
+      xyz.swap(next);
+      normals.swap(nextNormals);
+    }
+    const std::vector<double> got = PointsOf(repulsion->GetOutput());
+    double worst = 0.0;
+    double largestMove = 0.0;
+    for (std::size_t k = 0; k < got.size(); ++k)
+    {
+      worst = std::max(worst, std::abs(got[k] - xyz[k]));
+      largestMove = std::max(largestMove, std::abs(got[k] - surface[k]));
+    }
+    EXPECT_LT(worst, 1e-12 * h);
+    EXPECT_GT(largestMove, 1e-3 * h);
+    std::printf("largest move %g h, worst %g h\n", largestMove / h, worst / h);
+    const std::vector<float> gotNormals = NormalsOf(repulsion->GetOutput());
+    double worstNormal = 0.0;
+    for (std::size_t k = 0; k < gotNormals.size(); ++k)
+    {
+      worstNormal = std::max(worstNormal, std::abs(gotNormals[k] - normals[k]));
+    }
+    EXPECT_LT(worstNormal, 1e-6);
+  };
+  vtkSmartPointer<vtkPolyData> sphere = SphereWithCapHole(3000, 40.0 * Degree);
+  check(sphere, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false);
+  check(sphere, 0.2, 0.1, vtkAPSSRepulsion::ARC_LENGTH, true);
+  // Up to 0.25 h off the sphere: the projections move farther than the margin.
+  vtkNew<vtkPoints> noisy;
+  noisy->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+  {
+    pcc::CounterRandom random(41, 0, static_cast<std::uint64_t>(i));
+    double x[3];
+    sphere->GetPoint(i, x);
+    const double scale = 1.0 + 0.05 * random.Uniform(-1.0, 1.0);
+    noisy->InsertNextPoint(scale * x[0], scale * x[1], scale * x[2]);
+  }
+  vtkNew<vtkPolyData> rough;
+  rough->ShallowCopy(sphere);
+  rough->SetPoints(noisy);
+  check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false);
+  const PlaneFrame frame;
+  vtkSmartPointer<vtkPolyData> plane = PlaneWithHole(frame, 0.04, 0.3);
+  check(plane, 0.15, 0.075, vtkAPSSRepulsion::AS_PRINTED, true);
 }
 
 TEST(APSSRepulsion, SameOutputForOneAndTwoThreads)
