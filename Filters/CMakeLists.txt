@@ -34,14 +34,8 @@ set(kernel_headers
   Kernels/Statistics.h
   Kernels/WLOP.h)
 
-# VTK glue shared by several filters, private to the module.
-set(private_sources
-  BucketPoints.cxx)
-set(private_headers
-  BucketPoints.h)
-
 vtk_module_add_module(PointCloudConsolidation
   CLASSES ${classes}
-  SOURCES ${kernel_sources} ${private_sources}
-  PRIVATE_HEADERS ${kernel_headers} ${private_headers})
+  SOURCES ${kernel_sources}
+  PRIVATE_HEADERS ${kernel_headers})
 vtk_module_link(PointCloudConsolidation PRIVATE Eigen3::Eigen)

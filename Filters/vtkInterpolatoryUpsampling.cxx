@@ -14,18 +14,19 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/OneRing.h"
 #include "Kernels/PNTriangle.h"
 #include "Kernels/Statistics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -225,11 +226,10 @@ int vtkInterpolatoryUpsampling::RequestData(
   {
     pcc::OneRingWorkspace<vtkIdType> Ring;
     std::vector<std::pair<vtkIdType, vtkIdType>> Triangles;
-    std::vector<std::pair<double, vtkIdType>> Nearest;
+    std::vector<std::pair<double, std::int64_t>> Nearest;
     std::vector<vtkIdType> Ids;
   };
   vtkSMPThreadLocal<Scratch> localScratch;
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
   vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, vtkIdType>>> localConflicts;
   std::vector<Proposal> block;
   std::vector<Proposal> proposals;
@@ -237,8 +237,12 @@ int vtkInterpolatoryUpsampling::RequestData(
   this->UpdateProgress(0.0);
   for (int round = 0; round < this->MaximumNumberOfRounds && !centres.empty() && !capped; ++round)
   {
-    vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
-    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
+    // Every point so far sorted by buckets of half the centres' median search radius (about the
+    // spacing of the last round): a neighbour search walks about 5 x 5 rows of them.
+    std::vector<double> radii = searchRadii;
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    const pcc::BucketedPoints grid =
+      pcc::BucketedPoints::Sort(xyz.data(), xyz.size() / 3, 0.5 * radii[radii.size() / 2]);
 
     // Proposals of every centre, from the points of the previous rounds only, in slots
     // (centre, triangle) so that their order does not depend on the threads.
@@ -252,7 +256,6 @@ int vtkInterpolatoryUpsampling::RequestData(
         [&](vtkIdType begin, vtkIdType end)
         {
           Scratch& scratch = localScratch.Local();
-          vtkIdList* ids = localIds.Local();
           for (vtkIdType i = begin; i < end; ++i)
           {
             if (vtkPointCloudUtilities::IsDesignatedThread())
@@ -271,8 +274,7 @@ int vtkInterpolatoryUpsampling::RequestData(
             const vtkIdType c = centres[i];
             const double* x = &xyz[3 * c];
             const double* n = &normals[3 * c];
-            vtkPointCloudUtilities::FindNearestPoints(
-              locator, xyz, x, slots + 1, searchRadii[i], ids, scratch.Nearest);
+            grid.Nearest(x, static_cast<std::size_t>(slots + 1), searchRadii[i], scratch.Nearest);
             scratch.Ids.clear();
             for (const auto& q : scratch.Nearest)
             {
@@ -323,8 +325,9 @@ int vtkInterpolatoryUpsampling::RequestData(
               }
               if (std::sqrt(d2) > reach - std::sqrt(Distance2(p.X, x)))
               {
-                const vtkIdType nearest = locator->FindClosestPoint(p.X);
-                d2 = Distance2(p.X, &xyz[3 * nearest]);
+                // Any nearer point lies in the ball of the distance found so far.
+                grid.Near(p.X, std::sqrt(d2))(
+                  [&](std::int64_t, const double* q) { d2 = std::min(d2, Distance2(p.X, q)); });
               }
               if (d2 >= minimumSpacing2)
               {
@@ -369,8 +372,8 @@ int vtkInterpolatoryUpsampling::RequestData(
 
     // Conflicts: pairs (r, e) of proposals closer than the minimum spacing with e ranked before
     // r. Found in parallel, then sorted, so their order is unique too.
-    vtkSmartPointer<vtkPolyData> rankedSet = vtkPointCloudUtilities::WrapCoordinates(ranked);
-    vtkSmartPointer<vtkStaticPointLocator> rankedLocator = BuildLocator(rankedSet);
+    const pcc::BucketedPoints rankedGrid =
+      pcc::BucketedPoints::Sort(ranked.data(), ranked.size() / 3, minimumSpacing);
     for (auto& conflicts : localConflicts)
     {
       conflicts.clear();
@@ -378,19 +381,19 @@ int vtkInterpolatoryUpsampling::RequestData(
     vtkSMPTools::For(0, numberOfProposals,
       [&](vtkIdType begin, vtkIdType end)
       {
-        vtkIdList* ids = localIds.Local();
         auto& conflicts = localConflicts.Local();
         for (vtkIdType r = begin; r < end; ++r)
         {
-          rankedLocator->FindPointsWithinRadius(minimumSpacing, &ranked[3 * r], ids);
-          for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
-          {
-            const vtkIdType e = ids->GetId(m);
-            if (e < r && Distance2(&ranked[3 * r], &ranked[3 * e]) < minimumSpacing2)
+          const double* x = &ranked[3 * r];
+          rankedGrid.Near(x, minimumSpacing)(
+            [&](std::int64_t s, const double* q)
             {
-              conflicts.emplace_back(r, e);
-            }
-          }
+              const vtkIdType e = rankedGrid.Ids[s];
+              if (e < r && Distance2(x, q) < minimumSpacing2)
+              {
+                conflicts.emplace_back(r, e);
+              }
+            });
         }
       });
     std::vector<std::pair<vtkIdType, vtkIdType>> conflicts;

@@ -1,10 +1,7 @@
 #include "vtkWLOPFilter.h"
 
-#include "BucketPoints.h"
-
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -14,10 +11,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
-#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "Kernels/BucketedPoints.h"
@@ -182,7 +176,8 @@ int vtkWLOPFilter::RequestData(
       std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
       if (radius > 0.0)
       {
-        const pcc::BucketedPoints grid = pcc::BucketPoints(points, 0.5 * radius);
+        const pcc::BucketedPoints grid =
+          pcc::BucketedPoints::Sort(points.data(), points.size() / 3, 0.5 * radius);
         const double r2 = radius * radius;
         vtkSMPTools::For(0, numberOfPoints,
           [&](vtkIdType begin, vtkIdType end)
@@ -236,7 +231,8 @@ int vtkWLOPFilter::RequestData(
   const double cutoff = pcc::WLOPCutoff(h);
 
   // --- The input density v_j, once, in the bucket order of the input points.
-  const pcc::BucketedPoints inputGrid = pcc::BucketPoints(points, 0.25 * cutoff);
+  const pcc::BucketedPoints inputGrid =
+    pcc::BucketedPoints::Sort(points.data(), points.size() / 3, 0.25 * cutoff);
   std::vector<double> inputDensity;
   if (this->UseInputDensity)
   {
@@ -275,7 +271,8 @@ int vtkWLOPFilter::RequestData(
     pcc::BucketedPoints particleGrid;
     if (mu > 0.0)
     {
-      particleGrid = pcc::BucketPoints(particles, 0.25 * cutoff);
+      particleGrid =
+        pcc::BucketedPoints::Sort(particles.data(), particles.size() / 3, 0.25 * cutoff);
       vtkSMPTools::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
         {

@@ -1,16 +1,18 @@
 // Points sorted by the buckets of a uniform grid, so that the candidates of a radius query are a
-// few runs of contiguous coordinates. Header-only, no VTK: a filter fills it from the buckets of
-// its vtkStaticPointLocator (the binning is VTK's), and the WLOP kernels walk it instead of an id
-// list. Why: on the 200k-point scans a radius query of WLOP returns about a thousand points, and
-// copying their ids into a list and then reading scattered coordinates costs more than the
-// kernel's arithmetic; here the buckets of one grid row are consecutive and so are their points.
+// few runs of contiguous coordinates. Header-only, no VTK: the kernels (WLOP, APSS, the
+// repulsion, the up-sampling's neighbour searches) walk it instead of an id list. Why: on the
+// 200k-point scans a radius query of WLOP returns about a thousand points, and copying their ids
+// into a list and then reading scattered coordinates costs more than the kernel's arithmetic;
+// here the buckets of one grid row are consecutive and so are their points. The grid is sorted
+// by its own counting sort (Sort): built from a vtkStaticPointLocator's buckets, as first done,
+// the locator's sort and its per-bucket accessors cost 11 % of a whole consolidation (it
+// re-buckets the moving particles at every iteration and the up-sampled points every round).
 //
 // Bucket b = i + j Divisions[0] + k Divisions[0] Divisions[1] holds the sorted points
 // [Offsets[b], Offsets[b + 1]); a coordinate falls in bucket index
-// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, the locator's own rule, so
-// a point within r of x lies in a bucket between those of x - r and x + r on every axis (the box
-// is widened by a millionth of a bucket so that a different rounding of the same rule in the
-// locator cannot drop a point that lies exactly on a bucket face).
+// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, so a point within r of x
+// lies in a bucket between those of x - r and x + r on every axis (the box is widened by a
+// millionth of a bucket so that rounding cannot drop a point that lies exactly on a bucket face).
 #ifndef pcc_BucketedPoints_h
 #define pcc_BucketedPoints_h
 
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pcc
@@ -32,6 +35,74 @@ struct BucketedPoints
     0 };                           ///< one entry per bucket, plus one (default: one empty)
   std::vector<double> Coordinates; ///< xyz of the points in bucket order
   std::vector<std::int64_t> Ids;   ///< the input id of each sorted point
+
+  /**
+   * The points `xyz` (`n` xyz triples) sorted into a grid over their bounding box with buckets
+   * of about `size` (at most 4 per point, or 4000 for small sets: the grid is coarsened evenly
+   * beyond), by a counting sort that keeps the input order within a bucket: the sorted index of a
+   * point is a function of the data only, and a walk visits the points within a ball in
+   * increasing sorted index. A flat axis gets one bucket.
+   */
+  static BucketedPoints Sort(const double* xyz, std::size_t n, double size)
+  {
+    BucketedPoints grid;
+    double low[3] = { 0.0, 0.0, 0.0 };
+    double high[3] = { 0.0, 0.0, 0.0 };
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double x = xyz[3 * i + axis];
+        low[axis] = i == 0 ? x : std::min(low[axis], x);
+        high[axis] = i == 0 ? x : std::max(high[axis], x);
+      }
+    }
+    double divisions[3];
+    double total = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double extent = high[axis] - low[axis];
+      divisions[axis] = size > 0.0 && extent > 0.0 ? std::max(1.0, std::ceil(extent / size)) : 1.0;
+      total *= divisions[axis];
+    }
+    const double cap = 4.0 * std::max<double>(static_cast<double>(n), 1000.0);
+    const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      grid.Divisions[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
+      const double extent = high[axis] - low[axis];
+      grid.Origin[axis] = low[axis];
+      grid.InverseSpacing[axis] = extent > 0.0 ? grid.Divisions[axis] / extent : 0.0;
+    }
+    const std::size_t buckets = static_cast<std::size_t>(grid.Divisions[0]) *
+      static_cast<std::size_t>(grid.Divisions[1]) * static_cast<std::size_t>(grid.Divisions[2]);
+    std::vector<std::int64_t> bucketOf(n);
+    grid.Offsets.assign(buckets + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double* x = xyz + 3 * i;
+      const std::int64_t b = grid.Index(x[0], 0, 0) +
+        grid.Divisions[0] *
+          (grid.Index(x[1], 1, 0) +
+            static_cast<std::int64_t>(grid.Divisions[1]) * grid.Index(x[2], 2, 0));
+      bucketOf[i] = b;
+      ++grid.Offsets[b + 1];
+    }
+    for (std::size_t b = 0; b < buckets; ++b)
+    {
+      grid.Offsets[b + 1] += grid.Offsets[b];
+    }
+    grid.Ids.resize(n);
+    grid.Coordinates.resize(3 * n);
+    std::vector<std::int64_t> fill(grid.Offsets.begin(), grid.Offsets.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::int64_t s = fill[bucketOf[i]]++;
+      grid.Ids[s] = static_cast<std::int64_t>(i);
+      std::copy_n(xyz + 3 * i, 3, grid.Coordinates.data() + 3 * s);
+    }
+    return grid;
+  }
 
   /// The candidates of a query of `radius` around x, as a callable for the WLOP kernels: it calls
   /// f(sorted index, xyz pointer) for every point of the buckets that the ball may touch. Rows of
@@ -84,8 +155,69 @@ struct BucketedPoints
     return { this, { x[0], x[1], x[2] }, radius };
   }
 
+  /**
+   * The `count` points nearest to x (all of them if there are fewer) as pairs (squared
+   * distance, input id), sorted by distance and then id, written to `nearest`: a walk of the ball
+   * of `radius` around x, doubled until the ball holds `count` points or covers the grid. The
+   * result does not depend on `radius` (any ball holding `count` points holds the `count`
+   * nearest; ties are broken by id), only the work does: start at about the expected distance
+   * of the farthest of them.
+   */
+  void Nearest(const double x[3], std::size_t count, double radius,
+    std::vector<std::pair<double, std::int64_t>>& nearest) const
+  {
+    nearest.clear();
+    count = std::min(count, this->Ids.size());
+    if (count == 0)
+    {
+      return;
+    }
+    // The squared distance from x to the farthest corner of the grid: a ball that large holds
+    // every point.
+    double cover2 = 0.0;
+    double bucket = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double size =
+        this->InverseSpacing[axis] > 0.0 ? this->Divisions[axis] / this->InverseSpacing[axis] : 0.0;
+      const double reach = std::max(
+        std::abs(x[axis] - this->Origin[axis]), std::abs(this->Origin[axis] + size - x[axis]));
+      cover2 += reach * reach;
+      bucket = std::max(bucket, size / this->Divisions[axis]);
+    }
+    if (!(radius > 0.0))
+    {
+      radius = bucket > 0.0 ? bucket : 1.0;
+    }
+    for (;;)
+    {
+      nearest.clear();
+      const double r2 = radius * radius;
+      this->Near(x, radius)(
+        [&](std::int64_t s, const double* p)
+        {
+          const double dx = p[0] - x[0];
+          const double dy = p[1] - x[1];
+          const double dz = p[2] - x[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 <= r2)
+          {
+            nearest.emplace_back(d2, this->Ids[s]);
+          }
+        });
+      // Negated: a NaN coordinate stops too.
+      if (nearest.size() >= count || !(r2 < cover2))
+      {
+        break;
+      }
+      radius *= 2.0;
+    }
+    std::partial_sort(nearest.begin(), nearest.begin() + count, nearest.end());
+    nearest.resize(count);
+  }
+
   /// The bucket index of coordinate x on `axis`, after moving x by a millionth of a bucket in
-  /// the direction `side` (-1 or 1; see the file comment).
+  /// the direction `side` (-1 or 1; see the file comment; 0: the bucket x falls in).
   int Index(double x, int axis, int side) const
   {
     const double margin =
