@@ -237,12 +237,14 @@ int vtkInterpolatoryUpsampling::RequestData(
   this->UpdateProgress(0.0);
   for (int round = 0; round < this->MaximumNumberOfRounds && !centres.empty() && !capped; ++round)
   {
-    // Every point so far sorted by buckets of half the centres' median search radius (about the
-    // spacing of the last round): a neighbour search walks about 5 x 5 rows of them.
+    // Every point so far sorted by buckets of the centres' median search radius (about 2.5 x
+    // the spacing of the last round): a neighbour search walks about 3 x 3 rows of them. (Half
+    // that size walks 1.4 x fewer candidates but holds 8 x more buckets, 18 MB more in the
+    // final refinement of a 200k-point scan.)
     std::vector<double> radii = searchRadii;
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     const pcc::BucketedPoints grid =
-      pcc::BucketedPoints::Sort(xyz.data(), xyz.size() / 3, 0.5 * radii[radii.size() / 2]);
+      pcc::BucketedPoints::Sort(xyz.data(), xyz.size() / 3, radii[radii.size() / 2]);
 
     // Proposals of every centre, from the points of the previous rounds only, in slots
     // (centre, triangle) so that their order does not depend on the threads.
@@ -371,20 +373,21 @@ int vtkInterpolatoryUpsampling::RequestData(
     }
 
     // Conflicts: pairs (r, e) of proposals closer than the minimum spacing with e ranked before
-    // r. Found in parallel, then sorted, so their order is unique too.
+    // r. Found in parallel, then sorted, so their order is unique too. Buckets of twice the
+    // spacing: 8 x fewer than at the spacing (the buckets of a surface's bounding box are mostly
+    // empty, and their offsets were 30 MB in the final refinement of a 200k-point scan).
+    // The grid holds its own copy of the coordinates (in bucket order): the ranked copy goes.
     const pcc::BucketedPoints rankedGrid =
-      pcc::BucketedPoints::Sort(ranked.data(), ranked.size() / 3, minimumSpacing);
-    for (auto& conflicts : localConflicts)
-    {
-      conflicts.clear();
-    }
+      pcc::BucketedPoints::Sort(ranked.data(), ranked.size() / 3, 2.0 * minimumSpacing);
+    std::vector<double>().swap(ranked);
     vtkSMPTools::For(0, numberOfProposals,
       [&](vtkIdType begin, vtkIdType end)
       {
         auto& conflicts = localConflicts.Local();
-        for (vtkIdType r = begin; r < end; ++r)
+        for (vtkIdType sorted = begin; sorted < end; ++sorted)
         {
-          const double* x = &ranked[3 * r];
+          const vtkIdType r = rankedGrid.Ids[sorted];
+          const double* x = &rankedGrid.Coordinates[3 * sorted];
           rankedGrid.Near(x, minimumSpacing)(
             [&](std::int64_t s, const double* q)
             {
@@ -400,6 +403,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     for (auto& local : localConflicts)
     {
       conflicts.insert(conflicts.end(), local.begin(), local.end());
+      std::vector<std::pair<vtkIdType, vtkIdType>>().swap(local);
     }
     vtkSMPTools::Sort(conflicts.begin(), conflicts.end());
 
@@ -427,15 +431,26 @@ int vtkInterpolatoryUpsampling::RequestData(
         break;
       }
       accepted[r] = 1;
-      const Proposal& p = proposals[order[r]];
-      next.push_back(static_cast<vtkIdType>(xyz.size() / 3));
-      nextRadii.push_back(SearchRadiusFactor * p.Nearest);
-      xyz.insert(xyz.end(), p.X, p.X + 3);
-      normals.insert(normals.end(), p.N, p.N + 3);
+      next.push_back(static_cast<vtkIdType>(xyz.size() / 3 + next.size()));
     }
     if (next.empty())
     {
       break;
+    }
+    // Appended at the exact new size: growing by doubling would hold up to three copies of the
+    // coordinates at a reallocation in the last round, the peak of the whole consolidation.
+    xyz.reserve(xyz.size() + 3 * next.size());
+    normals.reserve(normals.size() + 3 * next.size());
+    nextRadii.reserve(next.size());
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      if (accepted[r])
+      {
+        const Proposal& p = proposals[order[r]];
+        nextRadii.push_back(SearchRadiusFactor * p.Nearest);
+        xyz.insert(xyz.end(), p.X, p.X + 3);
+        normals.insert(normals.end(), p.N, p.N + 3);
+      }
     }
     this->NumberOfInsertedPoints += static_cast<vtkIdType>(next.size());
     this->NumberOfRoundsRun = round + 1;
@@ -461,6 +476,10 @@ int vtkInterpolatoryUpsampling::RequestData(
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(count);
   std::copy(xyz.begin() + 3 * first, xyz.end(), coordinates->GetPointer(0));
+  // Released as soon as copied: the output is the peak of the memory use.
+  std::vector<double>().swap(xyz);
+  std::vector<Proposal>().swap(block);
+  std::vector<Proposal>().swap(proposals);
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   output->SetPoints(points);
@@ -486,6 +505,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     inserted->SetValue(i, isNew ? 1 : 0);
     iteration->SetValue(i, isNew ? this->Iteration : -1);
   }
+  std::vector<double>().swap(normals);
   output->GetPointData()->SetNormals(normalsOut);
   output->GetPointData()->AddArray(inserted);
   output->GetPointData()->AddArray(iteration);

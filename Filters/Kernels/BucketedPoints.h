@@ -76,17 +76,19 @@ struct BucketedPoints
     }
     const std::size_t buckets = static_cast<std::size_t>(grid.Divisions[0]) *
       static_cast<std::size_t>(grid.Divisions[1]) * static_cast<std::size_t>(grid.Divisions[2]);
-    std::vector<std::int64_t> bucketOf(n);
+    // Counts, then bucket starts, then the points placed in input order (each start moves to
+    // the bucket's end), then the ends shifted back into starts: no second array of buckets.
+    const auto bucketOf = [&](const double* x)
+    {
+      return grid.Index(x[0], 0, 0) +
+        grid.Divisions[0] *
+        (grid.Index(x[1], 1, 0) +
+          static_cast<std::int64_t>(grid.Divisions[1]) * grid.Index(x[2], 2, 0));
+    };
     grid.Offsets.assign(buckets + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-      const double* x = xyz + 3 * i;
-      const std::int64_t b = grid.Index(x[0], 0, 0) +
-        grid.Divisions[0] *
-          (grid.Index(x[1], 1, 0) +
-            static_cast<std::int64_t>(grid.Divisions[1]) * grid.Index(x[2], 2, 0));
-      bucketOf[i] = b;
-      ++grid.Offsets[b + 1];
+      ++grid.Offsets[bucketOf(xyz + 3 * i) + 1];
     }
     for (std::size_t b = 0; b < buckets; ++b)
     {
@@ -94,13 +96,17 @@ struct BucketedPoints
     }
     grid.Ids.resize(n);
     grid.Coordinates.resize(3 * n);
-    std::vector<std::int64_t> fill(grid.Offsets.begin(), grid.Offsets.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
     {
-      const std::int64_t s = fill[bucketOf[i]]++;
+      const std::int64_t s = grid.Offsets[bucketOf(xyz + 3 * i)]++;
       grid.Ids[s] = static_cast<std::int64_t>(i);
       std::copy_n(xyz + 3 * i, 3, grid.Coordinates.data() + 3 * s);
     }
+    for (std::size_t b = buckets; b > 0; --b)
+    {
+      grid.Offsets[b] = grid.Offsets[b - 1];
+    }
+    grid.Offsets[0] = 0;
     return grid;
   }
 

@@ -22,6 +22,7 @@
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/OneRing.h"
 #include "Kernels/Random.h"
 #include "Kernels/Statistics.h"
@@ -196,6 +197,62 @@ struct Lattice
       this->Points[3 * id], this->Points[3 * id + 1], this->Points[3 * id + 2]);
   }
 };
+
+TEST(BucketedPoints, NearestEqualsBruteForce)
+{
+  // Points on a flat sheet (one bucket across), with exact duplicates (ties broken by id) and a
+  // far cluster; queries on points, between them and outside the grid, with start radii from 0
+  // (one bucket) to far beyond the grid: always the k nearest by (distance, id).
+  std::vector<double> xyz;
+  for (int i = 0; i < 3000; ++i)
+  {
+    pcc::CounterRandom random(43, 0, static_cast<std::uint64_t>(i));
+    xyz.insert(xyz.end(), { random.Uniform(0.0, 2.0), random.Uniform(0.0, 1.0), 0.5 });
+  }
+  for (int i = 0; i < 200; ++i)
+  {
+    xyz.insert(xyz.end(), &xyz[3 * (7 * i)], &xyz[3 * (7 * i)] + 3);
+  }
+  for (int i = 0; i < 20; ++i)
+  {
+    xyz.insert(xyz.end(), { 50.0 + 0.01 * i, 0.5, 0.5 });
+  }
+  const std::size_t n = xyz.size() / 3;
+  const pcc::BucketedPoints grid = pcc::BucketedPoints::Sort(xyz.data(), n, 0.05);
+  ASSERT_EQ(grid.Divisions[2], 1);
+  std::vector<std::pair<double, std::int64_t>> got;
+  std::vector<std::pair<double, std::int64_t>> expected;
+  int checked = 0;
+  for (int q = 0; q < 60; ++q)
+  {
+    pcc::CounterRandom random(47, 0, static_cast<std::uint64_t>(q));
+    double x[3] = { random.Uniform(-0.5, 2.5), random.Uniform(-0.5, 1.5),
+      random.Uniform(0.0, 1.0) };
+    if (q % 3 == 0)
+    {
+      std::copy_n(&xyz[3 * (11 * q)], 3, x);
+    }
+    for (std::size_t k : { std::size_t(1), std::size_t(13), std::size_t(40), n + 5 })
+    {
+      expected.clear();
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const double d[3] = { xyz[3 * i] - x[0], xyz[3 * i + 1] - x[1], xyz[3 * i + 2] - x[2] };
+        expected.emplace_back(
+          d[0] * d[0] + d[1] * d[1] + d[2] * d[2], static_cast<std::int64_t>(i));
+      }
+      std::sort(expected.begin(), expected.end());
+      expected.resize(std::min(k, n));
+      for (double radius : { 0.0, 0.001, 0.08, 100.0 })
+      {
+        grid.Nearest(x, k, radius, got);
+        EXPECT_EQ(got, expected) << "query " << q << " k " << k << " radius " << radius;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 60 * 4 * 4);
+}
 
 TEST(OneRing, RegularLatticeGivesTheSixNearestAndSixTriangles)
 {
