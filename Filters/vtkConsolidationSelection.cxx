@@ -13,15 +13,18 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
-#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/Statistics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkConsolidationSelection);
@@ -29,38 +32,69 @@ vtkStandardNewMacro(vtkConsolidationSelection);
 namespace
 {
 
-// Distance of every point of `points` to the closest OTHER point of the same set; `locator` is
-// built on `points`; needs at least 2 points.
-std::vector<double> NearestOtherDistances(vtkPointSet* points, vtkStaticPointLocator* locator)
+// The points sorted by buckets for the nearest-point walks (Kernels/BucketedPoints.h), as fine
+// as the grid allows (4 buckets per point over the bounding box: a surface fills few of them).
+// Why not vtkStaticPointLocator's FindClosestNPoints / FindClosestPoint: on the 200k-point scans
+// they were a quarter of a whole consolidation (every pass measures L_pnt on P); the walks give
+// the same distances.
+pcc::BucketedPoints Bucket(vtkPointSet* points)
 {
-  std::vector<double> distances(points->GetNumberOfPoints());
-  vtkSMPThreadLocalObject<vtkIdList> lists;
-  vtkSMPTools::For(0, points->GetNumberOfPoints(),
+  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(points->GetPoints());
+  return pcc::BucketedPoints::Sort(
+    xyz.data(), xyz.size() / 3, 1e-6 * vtkPointCloudUtilities::GetBoundingBoxDiagonal(points));
+}
+
+// The first radius of the nearest-point walks: a quarter of the smallest bucket edge (a point's
+// nearest neighbour on a surface is usually much closer than a bucket; the walk doubles it when
+// needed).
+double StartRadius(const pcc::BucketedPoints& grid)
+{
+  const double inverse =
+    std::max({ grid.InverseSpacing[0], grid.InverseSpacing[1], grid.InverseSpacing[2] });
+  return inverse > 0.0 ? 0.25 / inverse : 0.0;
+}
+
+// Distance of every point of `grid` (by input id) to the closest OTHER point of the same set;
+// needs at least 2 points.
+std::vector<double> NearestOtherDistances(const pcc::BucketedPoints& grid)
+{
+  const vtkIdType n = static_cast<vtkIdType>(grid.Ids.size());
+  std::vector<double> distances(static_cast<std::size_t>(n));
+  vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
+  const double radius = StartRadius(grid);
+  vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
-      vtkPointCloudUtilities::ComputeNearestOtherDistances(
-        points, locator, lists.Local(), begin, end, distances.data());
+      auto& nearest = localNearest.Local();
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        const std::int64_t i = grid.Ids[s];
+        grid.Nearest(&grid.Coordinates[3 * s], 2, radius, nearest);
+        // With coincident points the other one is at distance 0 whichever it is.
+        distances[i] = std::sqrt(nearest[0].second != i ? nearest[0].first : nearest[1].first);
+      }
     });
   return distances;
 }
 
-// Squared distance of every point of `queries` to the closest point of the set `locator` is
-// built on (`targets`, at least one point).
-std::vector<double> NearestDistances2(
-  vtkPointSet* queries, vtkPointSet* targets, vtkStaticPointLocator* locator)
+// Squared distance of every point of `queries` to the closest point of `targets` (at least one
+// point).
+std::vector<double> NearestDistances2(vtkPointSet* queries, const pcc::BucketedPoints& targets)
 {
   const vtkIdType n = queries->GetNumberOfPoints();
   std::vector<double> distances2(n);
+  vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
+  const double radius = StartRadius(targets);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
+      auto& nearest = localNearest.Local();
       double x[3];
-      double y[3];
       for (vtkIdType i = begin; i < end; ++i)
       {
         queries->GetPoint(i, x);
-        targets->GetPoint(locator->FindClosestPoint(x), y);
-        distances2[i] = vtkMath::Distance2BetweenPoints(x, y);
+        targets.Nearest(x, 1, radius, nearest);
+        distances2[i] = nearest[0].first;
       }
     });
   return distances2;
@@ -130,12 +164,7 @@ int vtkConsolidationSelection::RequestData(
 int vtkConsolidationSelection::RemoveFar(vtkPointSet* p, vtkPointSet* q, vtkPolyData* output)
 {
   const vtkIdType nq = q->GetNumberOfPoints();
-  vtkNew<vtkStaticPointLocator> qLocator;
-  if (nq > 0)
-  {
-    qLocator->SetDataSet(q);
-    qLocator->BuildLocator();
-  }
+  const pcc::BucketedPoints qGrid = nq > 0 ? Bucket(q) : pcc::BucketedPoints();
   double radius = this->Radius;
   if (radius == 0.0)
   {
@@ -145,7 +174,7 @@ int vtkConsolidationSelection::RemoveFar(vtkPointSet* p, vtkPointSet* q, vtkPoly
         << nq << "); set Radius.");
       return 0;
     }
-    radius = 2.0 * pcc::Mean(NearestOtherDistances(q, qLocator));
+    radius = 2.0 * pcc::Mean(NearestOtherDistances(qGrid));
   }
   this->ComputedRadius = radius;
   this->UpdateProgress(0.3);
@@ -158,7 +187,7 @@ int vtkConsolidationSelection::RemoveFar(vtkPointSet* p, vtkPointSet* q, vtkPoly
   vtkNew<vtkIdList> kept;
   if (nq > 0)
   {
-    const std::vector<double> distances2 = NearestDistances2(p, q, qLocator);
+    const std::vector<double> distances2 = NearestDistances2(p, qGrid);
     const double radius2 = radius * radius;
     kept->Allocate(np);
     for (vtkIdType i = 0; i < np; ++i)
@@ -217,10 +246,8 @@ int vtkConsolidationSelection::MergeNew(vtkPointSet* p, vtkPointSet* q, vtkPolyD
     return 0;
   }
 
-  vtkNew<vtkStaticPointLocator> pLocator;
-  pLocator->SetDataSet(p);
-  pLocator->BuildLocator();
-  const double spacing = pcc::Mean(NearestOtherDistances(p, pLocator));
+  const pcc::BucketedPoints pGrid = Bucket(p);
+  const double spacing = pcc::Mean(NearestOtherDistances(pGrid));
   this->ComputedSpacing = spacing;
   this->UpdateProgress(0.4);
   if (this->CheckAbort())
@@ -232,7 +259,7 @@ int vtkConsolidationSelection::MergeNew(vtkPointSet* p, vtkPointSet* q, vtkPolyD
   vtkNew<vtkIdList> merged;
   if (nq > 0)
   {
-    const std::vector<double> distances2 = NearestDistances2(q, p, pLocator);
+    const std::vector<double> distances2 = NearestDistances2(q, pGrid);
     const double threshold = std::max(this->Factor * spacing, this->MinimumMergeDistance);
     const double threshold2 = threshold * threshold;
     for (vtkIdType i = 0; i < nq; ++i)
