@@ -243,7 +243,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     // final refinement of a 200k-point scan.)
     std::vector<double> radii = searchRadii;
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-    const pcc::BucketedPoints grid =
+    pcc::BucketedPoints grid =
       pcc::BucketedPoints::Sort(xyz.data(), xyz.size() / 3, radii[radii.size() / 2]);
 
     // Proposals of every centre, from the points of the previous rounds only, in slots
@@ -350,6 +350,10 @@ int vtkInterpolatoryUpsampling::RequestData(
         }
       }
     }
+    // Released before the ranking and its grid: with the coordinates of every point and the
+    // proposals, the two grids would be the peak of the memory use.
+    grid = pcc::BucketedPoints();
+    std::vector<Proposal>().swap(block);
     if (proposals.empty())
     {
       break;
