@@ -183,8 +183,7 @@ int vtkAPSSRepulsion::RequestData(
   // Kernels/Repulsion.h for why it must not follow them), sorted once.
   std::vector<double> surface = particles;
   // Buckets of h / 2: a gather of radius 1.1 h reads at most 6 x 6 rows of them.
-  const pcc::BucketedPoints surfaceGrid =
-    pcc::BucketedPoints::Sort(surface.data(), surface.size() / 3, 0.5 * h);
+  const pcc::BucketedPoints surfaceGrid = vtkPointCloudUtilities::BucketPoints(surface, 0.5 * h);
   std::vector<double> surfaceNormals(normals.size());
   for (vtkIdType s = 0; s < n; ++s)
   {
@@ -211,8 +210,7 @@ int vtkAPSSRepulsion::RequestData(
   this->UpdateProgress(0.0);
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
-    const pcc::BucketedPoints grid =
-      pcc::BucketedPoints::Sort(particles.data(), particles.size() / 3, 0.25 * cutoff);
+    const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
     const double cutoff2 = cutoff * cutoff;
     if (needed)
     {

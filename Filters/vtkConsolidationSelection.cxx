@@ -39,9 +39,9 @@ namespace
 // the same distances.
 pcc::BucketedPoints Bucket(vtkPointSet* points)
 {
-  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(points->GetPoints());
-  return pcc::BucketedPoints::Sort(
-    xyz.data(), xyz.size() / 3, 1e-6 * vtkPointCloudUtilities::GetBoundingBoxDiagonal(points));
+  std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(points->GetPoints());
+  return vtkPointCloudUtilities::BucketPoints(
+    xyz, 1e-6 * vtkPointCloudUtilities::GetBoundingBoxDiagonal(points));
 }
 
 // The first radius of the nearest-point walks: a quarter of the smallest bucket edge (a point's

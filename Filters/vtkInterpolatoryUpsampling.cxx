@@ -243,8 +243,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     // final refinement of a 200k-point scan.)
     std::vector<double> radii = searchRadii;
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-    pcc::BucketedPoints grid =
-      pcc::BucketedPoints::Sort(xyz.data(), xyz.size() / 3, radii[radii.size() / 2]);
+    pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, radii[radii.size() / 2]);
 
     // Proposals of every centre, from the points of the previous rounds only, in slots
     // (centre, triangle) so that their order does not depend on the threads.
@@ -382,7 +381,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     // empty, and their offsets were 30 MB in the final refinement of a 200k-point scan).
     // The grid holds its own copy of the coordinates (in bucket order): the ranked copy goes.
     const pcc::BucketedPoints rankedGrid =
-      pcc::BucketedPoints::Sort(ranked.data(), ranked.size() / 3, 2.0 * minimumSpacing);
+      vtkPointCloudUtilities::BucketPoints(ranked, 2.0 * minimumSpacing);
     std::vector<double>().swap(ranked);
     vtkSMPTools::For(0, numberOfProposals,
       [&](vtkIdType begin, vtkIdType end)

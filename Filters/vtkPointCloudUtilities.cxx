@@ -18,10 +18,12 @@
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/Statistics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <numeric>
 #include <sstream>
@@ -302,6 +304,94 @@ double vtkPointCloudUtilities::ComputeAverageSpacing(std::vector<double>& xyz, i
       }
     });
   return pcc::Mean(spacing);
+}
+
+pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(std::vector<double>& xyz, double size)
+{
+  pcc::BucketedPoints grid;
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  if (n == 0)
+  {
+    // The locator reports an error on an empty set; the default grid is one empty bucket.
+    return grid;
+  }
+  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
+  double bounds[6];
+  set->GetBounds(bounds);
+  double divisions[3];
+  double total = 1.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double extent = bounds[2 * axis + 1] - bounds[2 * axis];
+    divisions[axis] = size > 0.0 && extent > 0.0 ? std::max(1.0, std::ceil(extent / size)) : 1.0;
+    total *= divisions[axis];
+  }
+  const double cap = 4.0 * std::max<double>(static_cast<double>(n), 1000.0);
+  const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
+  int requested[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    requested[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
+  }
+  // Its threaded build: points binned in parallel, then one sort of (bucket, id) pairs.
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(set);
+  locator->AutomaticOff();
+  locator->SetDivisions(requested);
+  locator->BuildLocator();
+
+  // The locator's own rule (bucket = int((x - bounds low) / spacing), clamped), read back rather
+  // than recomputed: it inflates the bounds on a flat axis.
+  locator->GetDivisions(grid.Divisions);
+  const double* origin = locator->GetBounds();
+  const double* spacing = locator->GetSpacing();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    grid.Origin[axis] = origin[2 * axis];
+    grid.InverseSpacing[axis] = spacing[axis] > 0.0 ? 1.0 / spacing[axis] : 0.0;
+  }
+  // VTK 9.2 has no bulk accessor for the buckets' offsets or ids, only these two per-bucket
+  // calls, and each first re-runs BuildLocator's up-to-date check (the data set's modification
+  // time): both loops are threaded, and the empty buckets (most of them: a surface in a 3D grid)
+  // cost one count each.
+  const vtkIdType buckets =
+    static_cast<vtkIdType>(grid.Divisions[0]) * grid.Divisions[1] * grid.Divisions[2];
+  grid.Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
+  vtkSMPTools::For(0, buckets,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        grid.Offsets[b + 1] = locator->GetNumberOfPointsInBucket(b);
+      }
+    });
+  std::partial_sum(grid.Offsets.begin(), grid.Offsets.end(), grid.Offsets.begin());
+  grid.Ids.resize(static_cast<std::size_t>(n));
+  grid.Coordinates.resize(3 * static_cast<std::size_t>(n));
+  vtkSMPThreadLocalObject<vtkIdList> localIds;
+  vtkSMPTools::For(0, buckets,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = localIds.Local();
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        const std::int64_t first = grid.Offsets[b];
+        const std::int64_t count = grid.Offsets[b + 1] - first;
+        if (count == 0)
+        {
+          continue;
+        }
+        locator->GetBucketIds(b, ids);
+        vtkIdType* bucket = ids->GetPointer(0);
+        std::sort(bucket, bucket + count);
+        for (std::int64_t m = 0; m < count; ++m)
+        {
+          grid.Ids[first + m] = bucket[m];
+          std::copy_n(&xyz[3 * bucket[m]], 3, &grid.Coordinates[3 * (first + m)]);
+        }
+      }
+    });
+  return grid;
 }
 
 bool vtkPointCloudUtilities::IsDesignatedThread()

@@ -27,6 +27,12 @@ class vtkPointSet;
 class vtkStaticPointLocator;
 class vtkPoints;
 class vtkPolyData;
+#ifndef __VTK_WRAP__
+namespace pcc
+{
+struct BucketedPoints;
+}
+#endif
 
 class POINTCLOUDCONSOLIDATION_EXPORT vtkPointCloudUtilities : public vtkObject
 {
@@ -118,6 +124,18 @@ public:
    * other points (the paper's average spacing, k = 20). Threaded, the same for any thread count.
    */
   static double ComputeAverageSpacing(std::vector<double>& xyz, int k);
+
+  /**
+   * The points `xyz` (xyz triples; wrapped, not copied, while the locator is built) sorted by
+   * the buckets of a vtkStaticPointLocator built on them, for the kernels' bucket walks
+   * (Kernels/BucketedPoints.h): the binning is the locator's, this only copies its buckets out.
+   * Buckets of about `size` per axis (one on a flat axis or when size <= 0), at most 4 per point
+   * (per 1000 points for small sets): the grid is coarsened evenly beyond. Ids are sorted within
+   * each bucket, since the locator's sort does not keep the input order there: the sorted index
+   * of a point is then a function of the data only, for any thread count, and a walk visits the
+   * points within a ball in increasing sorted index. No points: one empty bucket.
+   */
+  static pcc::BucketedPoints BucketPoints(std::vector<double>& xyz, double size);
 #endif
 
   /**

@@ -176,8 +176,7 @@ int vtkWLOPFilter::RequestData(
       std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
       if (radius > 0.0)
       {
-        const pcc::BucketedPoints grid =
-          pcc::BucketedPoints::Sort(points.data(), points.size() / 3, 0.5 * radius);
+        const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(points, 0.5 * radius);
         const double r2 = radius * radius;
         vtkSMPTools::For(0, numberOfPoints,
           [&](vtkIdType begin, vtkIdType end)
@@ -231,8 +230,7 @@ int vtkWLOPFilter::RequestData(
   const double cutoff = pcc::WLOPCutoff(h);
 
   // --- The input density v_j, once, in the bucket order of the input points.
-  const pcc::BucketedPoints inputGrid =
-    pcc::BucketedPoints::Sort(points.data(), points.size() / 3, 0.25 * cutoff);
+  const pcc::BucketedPoints inputGrid = vtkPointCloudUtilities::BucketPoints(points, 0.25 * cutoff);
   std::vector<double> inputDensity;
   if (this->UseInputDensity)
   {
@@ -271,8 +269,7 @@ int vtkWLOPFilter::RequestData(
     pcc::BucketedPoints particleGrid;
     if (mu > 0.0)
     {
-      particleGrid =
-        pcc::BucketedPoints::Sort(particles.data(), particles.size() / 3, 0.25 * cutoff);
+      particleGrid = vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
       vtkSMPTools::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
         {

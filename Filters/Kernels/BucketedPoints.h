@@ -1,18 +1,18 @@
 // Points sorted by the buckets of a uniform grid, so that the candidates of a radius query are a
-// few runs of contiguous coordinates. Header-only, no VTK: the kernels (WLOP, APSS, the
-// repulsion, the up-sampling's neighbour searches) walk it instead of an id list. Why: on the
-// 200k-point scans a radius query of WLOP returns about a thousand points, and copying their ids
-// into a list and then reading scattered coordinates costs more than the kernel's arithmetic;
-// here the buckets of one grid row are consecutive and so are their points. The grid is sorted
-// by its own counting sort (Sort): built from a vtkStaticPointLocator's buckets, as first done,
-// the locator's sort and its per-bucket accessors cost 11 % of a whole consolidation (it
-// re-buckets the moving particles at every iteration and the up-sampled points every round).
+// few runs of contiguous coordinates. Header-only, no VTK: the filters fill it from the buckets of
+// a vtkStaticPointLocator (vtkPointCloudUtilities::BucketPoints; the binning is VTK's), and the
+// kernels (WLOP, APSS, the repulsion, the up-sampling's and the selection's neighbour searches)
+// walk it instead of an id list. Why: on the 200k-point scans a radius query of WLOP returns
+// about a thousand points, and copying their ids into a list and then reading scattered
+// coordinates costs more than the kernel's arithmetic; here the buckets of one grid row are
+// consecutive and so are their points.
 //
 // Bucket b = i + j Divisions[0] + k Divisions[0] Divisions[1] holds the sorted points
 // [Offsets[b], Offsets[b + 1]); a coordinate falls in bucket index
-// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, so a point within r of x
-// lies in a bucket between those of x - r and x + r on every axis (the box is widened by a
-// millionth of a bucket so that rounding cannot drop a point that lies exactly on a bucket face).
+// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, the locator's own rule, so
+// a point within r of x lies in a bucket between those of x - r and x + r on every axis (the box
+// is widened by a millionth of a bucket so that a different rounding of the same rule in the
+// locator cannot drop a point that lies exactly on a bucket face).
 #ifndef pcc_BucketedPoints_h
 #define pcc_BucketedPoints_h
 
@@ -35,80 +35,6 @@ struct BucketedPoints
     0 };                           ///< one entry per bucket, plus one (default: one empty)
   std::vector<double> Coordinates; ///< xyz of the points in bucket order
   std::vector<std::int64_t> Ids;   ///< the input id of each sorted point
-
-  /**
-   * The points `xyz` (`n` xyz triples) sorted into a grid over their bounding box with buckets
-   * of about `size` (at most 4 per point, or 4000 for small sets: the grid is coarsened evenly
-   * beyond), by a counting sort that keeps the input order within a bucket: the sorted index of a
-   * point is a function of the data only, and a walk visits the points within a ball in
-   * increasing sorted index. A flat axis gets one bucket.
-   */
-  static BucketedPoints Sort(const double* xyz, std::size_t n, double size)
-  {
-    BucketedPoints grid;
-    double low[3] = { 0.0, 0.0, 0.0 };
-    double high[3] = { 0.0, 0.0, 0.0 };
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const double x = xyz[3 * i + axis];
-        low[axis] = i == 0 ? x : std::min(low[axis], x);
-        high[axis] = i == 0 ? x : std::max(high[axis], x);
-      }
-    }
-    double divisions[3];
-    double total = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double extent = high[axis] - low[axis];
-      divisions[axis] = size > 0.0 && extent > 0.0 ? std::max(1.0, std::ceil(extent / size)) : 1.0;
-      total *= divisions[axis];
-    }
-    const double cap = 4.0 * std::max<double>(static_cast<double>(n), 1000.0);
-    const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      grid.Divisions[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
-      const double extent = high[axis] - low[axis];
-      grid.Origin[axis] = low[axis];
-      grid.InverseSpacing[axis] = extent > 0.0 ? grid.Divisions[axis] / extent : 0.0;
-    }
-    const std::size_t buckets = static_cast<std::size_t>(grid.Divisions[0]) *
-      static_cast<std::size_t>(grid.Divisions[1]) * static_cast<std::size_t>(grid.Divisions[2]);
-    // Counts, then bucket starts, then the points placed in input order (each start moves to
-    // the bucket's end), then the ends shifted back into starts: no second array of buckets.
-    const auto bucketOf = [&](const double* x)
-    {
-      return grid.Index(x[0], 0, 0) +
-        grid.Divisions[0] *
-        (grid.Index(x[1], 1, 0) +
-          static_cast<std::int64_t>(grid.Divisions[1]) * grid.Index(x[2], 2, 0));
-    };
-    grid.Offsets.assign(buckets + 1, 0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      ++grid.Offsets[bucketOf(xyz + 3 * i) + 1];
-    }
-    for (std::size_t b = 0; b < buckets; ++b)
-    {
-      grid.Offsets[b + 1] += grid.Offsets[b];
-    }
-    grid.Ids.resize(n);
-    grid.Coordinates.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::int64_t s = grid.Offsets[bucketOf(xyz + 3 * i)]++;
-      grid.Ids[s] = static_cast<std::int64_t>(i);
-      std::copy_n(xyz + 3 * i, 3, grid.Coordinates.data() + 3 * s);
-    }
-    for (std::size_t b = buckets; b > 0; --b)
-    {
-      grid.Offsets[b] = grid.Offsets[b - 1];
-    }
-    grid.Offsets[0] = 0;
-    return grid;
-  }
 
   /// The candidates of a query of `radius` around x, as a callable for the WLOP kernels: it calls
   /// f(sorted index, xyz pointer) for every point of the buckets that the ball may touch. Rows of

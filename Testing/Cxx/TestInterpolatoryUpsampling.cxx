@@ -218,7 +218,7 @@ TEST(BucketedPoints, NearestEqualsBruteForce)
     xyz.insert(xyz.end(), { 50.0 + 0.01 * i, 0.5, 0.5 });
   }
   const std::size_t n = xyz.size() / 3;
-  const pcc::BucketedPoints grid = pcc::BucketedPoints::Sort(xyz.data(), n, 0.05);
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, 0.05);
   ASSERT_EQ(grid.Divisions[2], 1);
   std::vector<std::pair<double, std::int64_t>> got;
   std::vector<std::pair<double, std::int64_t>> expected;
