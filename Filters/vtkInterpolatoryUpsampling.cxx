@@ -14,18 +14,19 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/OneRing.h"
 #include "Kernels/PNTriangle.h"
 #include "Kernels/Statistics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -225,11 +226,10 @@ int vtkInterpolatoryUpsampling::RequestData(
   {
     pcc::OneRingWorkspace<vtkIdType> Ring;
     std::vector<std::pair<vtkIdType, vtkIdType>> Triangles;
-    std::vector<std::pair<double, vtkIdType>> Nearest;
+    std::vector<std::pair<double, std::int64_t>> Nearest;
     std::vector<vtkIdType> Ids;
   };
   vtkSMPThreadLocal<Scratch> localScratch;
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
   vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, vtkIdType>>> localConflicts;
   std::vector<Proposal> block;
   std::vector<Proposal> proposals;
@@ -237,8 +237,13 @@ int vtkInterpolatoryUpsampling::RequestData(
   this->UpdateProgress(0.0);
   for (int round = 0; round < this->MaximumNumberOfRounds && !centres.empty() && !capped; ++round)
   {
-    vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
-    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
+    // Every point so far sorted by buckets of the centres' median search radius (about 2.5 x
+    // the spacing of the last round): a neighbour search walks about 3 x 3 rows of them. (Half
+    // that size walks 1.4 x fewer candidates but holds 8 x more buckets, 18 MB more in the
+    // final refinement of a 200k-point scan.)
+    std::vector<double> radii = searchRadii;
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, radii[radii.size() / 2]);
 
     // Proposals of every centre, from the points of the previous rounds only, in slots
     // (centre, triangle) so that their order does not depend on the threads.
@@ -252,7 +257,6 @@ int vtkInterpolatoryUpsampling::RequestData(
         [&](vtkIdType begin, vtkIdType end)
         {
           Scratch& scratch = localScratch.Local();
-          vtkIdList* ids = localIds.Local();
           for (vtkIdType i = begin; i < end; ++i)
           {
             if (vtkPointCloudUtilities::IsDesignatedThread())
@@ -271,8 +275,7 @@ int vtkInterpolatoryUpsampling::RequestData(
             const vtkIdType c = centres[i];
             const double* x = &xyz[3 * c];
             const double* n = &normals[3 * c];
-            vtkPointCloudUtilities::FindNearestPoints(
-              locator, xyz, x, slots + 1, searchRadii[i], ids, scratch.Nearest);
+            grid.Nearest(x, static_cast<std::size_t>(slots + 1), searchRadii[i], scratch.Nearest);
             scratch.Ids.clear();
             for (const auto& q : scratch.Nearest)
             {
@@ -323,8 +326,9 @@ int vtkInterpolatoryUpsampling::RequestData(
               }
               if (std::sqrt(d2) > reach - std::sqrt(Distance2(p.X, x)))
               {
-                const vtkIdType nearest = locator->FindClosestPoint(p.X);
-                d2 = Distance2(p.X, &xyz[3 * nearest]);
+                // Any nearer point lies in the ball of the distance found so far.
+                grid.Near(p.X, std::sqrt(d2))(
+                  [&](std::int64_t, const double* q) { d2 = std::min(d2, Distance2(p.X, q)); });
               }
               if (d2 >= minimumSpacing2)
               {
@@ -345,6 +349,10 @@ int vtkInterpolatoryUpsampling::RequestData(
         }
       }
     }
+    // Released before the ranking and its grid: with the coordinates of every point and the
+    // proposals, the two grids would be the peak of the memory use.
+    grid = pcc::BucketedPoints();
+    std::vector<Proposal>().swap(block);
     if (proposals.empty())
     {
       break;
@@ -368,35 +376,37 @@ int vtkInterpolatoryUpsampling::RequestData(
     }
 
     // Conflicts: pairs (r, e) of proposals closer than the minimum spacing with e ranked before
-    // r. Found in parallel, then sorted, so their order is unique too.
-    vtkSmartPointer<vtkPolyData> rankedSet = vtkPointCloudUtilities::WrapCoordinates(ranked);
-    vtkSmartPointer<vtkStaticPointLocator> rankedLocator = BuildLocator(rankedSet);
-    for (auto& conflicts : localConflicts)
-    {
-      conflicts.clear();
-    }
+    // r. Found in parallel, then sorted, so their order is unique too. Buckets of twice the
+    // spacing: 8 x fewer than at the spacing (the buckets of a surface's bounding box are mostly
+    // empty, and their offsets were 30 MB in the final refinement of a 200k-point scan).
+    // The grid holds its own copy of the coordinates (in bucket order): the ranked copy goes.
+    const pcc::BucketedPoints rankedGrid =
+      vtkPointCloudUtilities::BucketPoints(ranked, 2.0 * minimumSpacing);
+    std::vector<double>().swap(ranked);
     vtkSMPTools::For(0, numberOfProposals,
       [&](vtkIdType begin, vtkIdType end)
       {
-        vtkIdList* ids = localIds.Local();
         auto& conflicts = localConflicts.Local();
-        for (vtkIdType r = begin; r < end; ++r)
+        for (vtkIdType sorted = begin; sorted < end; ++sorted)
         {
-          rankedLocator->FindPointsWithinRadius(minimumSpacing, &ranked[3 * r], ids);
-          for (vtkIdType m = 0; m < ids->GetNumberOfIds(); ++m)
-          {
-            const vtkIdType e = ids->GetId(m);
-            if (e < r && Distance2(&ranked[3 * r], &ranked[3 * e]) < minimumSpacing2)
+          const vtkIdType r = rankedGrid.Ids[sorted];
+          const double* x = &rankedGrid.Coordinates[3 * sorted];
+          rankedGrid.Near(x, minimumSpacing)(
+            [&](std::int64_t s, const double* q)
             {
-              conflicts.emplace_back(r, e);
-            }
-          }
+              const vtkIdType e = rankedGrid.Ids[s];
+              if (e < r && Distance2(x, q) < minimumSpacing2)
+              {
+                conflicts.emplace_back(r, e);
+              }
+            });
         }
       });
     std::vector<std::pair<vtkIdType, vtkIdType>> conflicts;
     for (auto& local : localConflicts)
     {
       conflicts.insert(conflicts.end(), local.begin(), local.end());
+      std::vector<std::pair<vtkIdType, vtkIdType>>().swap(local);
     }
     vtkSMPTools::Sort(conflicts.begin(), conflicts.end());
 
@@ -424,15 +434,26 @@ int vtkInterpolatoryUpsampling::RequestData(
         break;
       }
       accepted[r] = 1;
-      const Proposal& p = proposals[order[r]];
-      next.push_back(static_cast<vtkIdType>(xyz.size() / 3));
-      nextRadii.push_back(SearchRadiusFactor * p.Nearest);
-      xyz.insert(xyz.end(), p.X, p.X + 3);
-      normals.insert(normals.end(), p.N, p.N + 3);
+      next.push_back(static_cast<vtkIdType>(xyz.size() / 3 + next.size()));
     }
     if (next.empty())
     {
       break;
+    }
+    // Appended at the exact new size: growing by doubling would hold up to three copies of the
+    // coordinates at a reallocation in the last round, the peak of the whole consolidation.
+    xyz.reserve(xyz.size() + 3 * next.size());
+    normals.reserve(normals.size() + 3 * next.size());
+    nextRadii.reserve(next.size());
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      if (accepted[r])
+      {
+        const Proposal& p = proposals[order[r]];
+        nextRadii.push_back(SearchRadiusFactor * p.Nearest);
+        xyz.insert(xyz.end(), p.X, p.X + 3);
+        normals.insert(normals.end(), p.N, p.N + 3);
+      }
     }
     this->NumberOfInsertedPoints += static_cast<vtkIdType>(next.size());
     this->NumberOfRoundsRun = round + 1;
@@ -458,6 +479,10 @@ int vtkInterpolatoryUpsampling::RequestData(
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(count);
   std::copy(xyz.begin() + 3 * first, xyz.end(), coordinates->GetPointer(0));
+  // Released as soon as copied: the output is the peak of the memory use.
+  std::vector<double>().swap(xyz);
+  std::vector<Proposal>().swap(block);
+  std::vector<Proposal>().swap(proposals);
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   output->SetPoints(points);
@@ -483,6 +508,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     inserted->SetValue(i, isNew ? 1 : 0);
     iteration->SetValue(i, isNew ? this->Iteration : -1);
   }
+  std::vector<double>().swap(normals);
   output->GetPointData()->SetNormals(normalsOut);
   output->GetPointData()->AddArray(inserted);
   output->GetPointData()->AddArray(iteration);

@@ -1,9 +1,11 @@
 // Points sorted by the buckets of a uniform grid, so that the candidates of a radius query are a
-// few runs of contiguous coordinates. Header-only, no VTK: a filter fills it from the buckets of
-// its vtkStaticPointLocator (the binning is VTK's), and the WLOP kernels walk it instead of an id
-// list. Why: on the 200k-point scans a radius query of WLOP returns about a thousand points, and
-// copying their ids into a list and then reading scattered coordinates costs more than the
-// kernel's arithmetic; here the buckets of one grid row are consecutive and so are their points.
+// few runs of contiguous coordinates. Header-only, no VTK: the filters fill it from the buckets of
+// a vtkStaticPointLocator (vtkPointCloudUtilities::BucketPoints; the binning is VTK's), and the
+// kernels (WLOP, APSS, the repulsion, the up-sampling's and the selection's neighbour searches)
+// walk it instead of an id list. Why: on the 200k-point scans a radius query of WLOP returns
+// about a thousand points, and copying their ids into a list and then reading scattered
+// coordinates costs more than the kernel's arithmetic; here the buckets of one grid row are
+// consecutive and so are their points.
 //
 // Bucket b = i + j Divisions[0] + k Divisions[0] Divisions[1] holds the sorted points
 // [Offsets[b], Offsets[b + 1]); a coordinate falls in bucket index
@@ -15,7 +17,10 @@
 #define pcc_BucketedPoints_h
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pcc
@@ -82,8 +87,69 @@ struct BucketedPoints
     return { this, { x[0], x[1], x[2] }, radius };
   }
 
+  /**
+   * The `count` points nearest to x (all of them if there are fewer) as pairs (squared
+   * distance, input id), sorted by distance and then id, written to `nearest`: a walk of the ball
+   * of `radius` around x, doubled until the ball holds `count` points or covers the grid. The
+   * result does not depend on `radius` (any ball holding `count` points holds the `count`
+   * nearest; ties are broken by id), only the work does: start at about the expected distance
+   * of the farthest of them.
+   */
+  void Nearest(const double x[3], std::size_t count, double radius,
+    std::vector<std::pair<double, std::int64_t>>& nearest) const
+  {
+    nearest.clear();
+    count = std::min(count, this->Ids.size());
+    if (count == 0)
+    {
+      return;
+    }
+    // The squared distance from x to the farthest corner of the grid: a ball that large holds
+    // every point.
+    double cover2 = 0.0;
+    double bucket = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double size =
+        this->InverseSpacing[axis] > 0.0 ? this->Divisions[axis] / this->InverseSpacing[axis] : 0.0;
+      const double reach = std::max(
+        std::abs(x[axis] - this->Origin[axis]), std::abs(this->Origin[axis] + size - x[axis]));
+      cover2 += reach * reach;
+      bucket = std::max(bucket, size / this->Divisions[axis]);
+    }
+    if (!(radius > 0.0))
+    {
+      radius = bucket > 0.0 ? bucket : 1.0;
+    }
+    for (;;)
+    {
+      nearest.clear();
+      const double r2 = radius * radius;
+      this->Near(x, radius)(
+        [&](std::int64_t s, const double* p)
+        {
+          const double dx = p[0] - x[0];
+          const double dy = p[1] - x[1];
+          const double dz = p[2] - x[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 <= r2)
+          {
+            nearest.emplace_back(d2, this->Ids[s]);
+          }
+        });
+      // Negated: a NaN coordinate stops too.
+      if (nearest.size() >= count || !(r2 < cover2))
+      {
+        break;
+      }
+      radius *= 2.0;
+    }
+    std::partial_sort(nearest.begin(), nearest.begin() + count, nearest.end());
+    nearest.resize(count);
+  }
+
   /// The bucket index of coordinate x on `axis`, after moving x by a millionth of a bucket in
-  /// the direction `side` (-1 or 1; see the file comment).
+  /// the direction `side` (-1 or 1; see the file comment; 0: the bucket x falls in).
   int Index(double x, int axis, int side) const
   {
     const double margin =
@@ -108,6 +174,50 @@ struct BucketedPoints
     const double low = this->Origin[axis] + i * size;
     const double gap = std::max({ low - x, x - (low + size), 0.0 });
     return std::max(gap - 1e-6 * size, 0.0);
+  }
+};
+
+/**
+ * The candidates of one walk copied out: the sorted indices and coordinates of the points within
+ * a radius, in the walk's order (increasing sorted index). A filter gathers once around a
+ * particle and walks the copy several times (the APSS fits and projections of a repulsion step,
+ * which all stay close to it); any point within a smaller ball around a nearby centre is among
+ * them, in the same order as a walk of the buckets for that ball would visit it, so the kernels'
+ * sums are the same either way. Reusable scratch (one per thread).
+ */
+struct GatheredPoints
+{
+  std::vector<std::int64_t> Ids;
+  std::vector<double> Coordinates;
+
+  /// Replace the contents by the points of `grid` within `radius` of x.
+  void Gather(const BucketedPoints& grid, const double x[3], double radius)
+  {
+    this->Ids.clear();
+    this->Coordinates.clear();
+    const double r2 = radius * radius;
+    grid.Near(x, radius)(
+      [&](std::int64_t s, const double* p)
+      {
+        const double dx = p[0] - x[0];
+        const double dy = p[1] - x[1];
+        const double dz = p[2] - x[2];
+        if (dx * dx + dy * dy + dz * dz <= r2)
+        {
+          this->Ids.push_back(s);
+          this->Coordinates.insert(this->Coordinates.end(), p, p + 3);
+        }
+      });
+  }
+
+  /// The candidate walker: f(sorted index, xyz pointer) for every gathered point.
+  template<typename F>
+  void operator()(F&& f) const
+  {
+    for (std::size_t k = 0; k < this->Ids.size(); ++k)
+    {
+      f(this->Ids[k], this->Coordinates.data() + 3 * k);
+    }
   }
 };
 
