@@ -231,23 +231,26 @@ TEST(MeanShiftKernel, CoincidentPointsAreInliers)
   }
 }
 
-// WLOP particles (5 %, paper defaults) of a two-view scan of the unit sphere, with IsOutlier = 1
+// WLOP particles (paper defaults, 5 % unless `fraction` says otherwise) of a two-view scan of
+// the unit sphere (100k points, seed 7 unless told otherwise), with IsOutlier = 1
 // for a particle farther from the sphere than half the smallest near-outlier displacement
 // (0.25 x NearOutlierRange x D): the particles are what the paper's outlier test runs on, and
 // WLOP's attraction has already pulled some of the drawn outliers onto the surface, so the truth
 // is where a particle is, not where it was drawn from.
-vtkSmartPointer<vtkPolyData> SphereScanParticles(double nearOutlierFraction, double outlierFraction)
+vtkSmartPointer<vtkPolyData> SphereScanParticles(double nearOutlierFraction, double outlierFraction,
+  vtkIdType points = 100000, int seed = 7, double fraction = 0.05)
 {
   vtkNew<vtkSampleShapeSource> sphere;
   sphere->SetShapeToSphere();
   vtkNew<vtkVirtualScanner> scanner;
   scanner->SetInputConnection(sphere->GetOutputPort());
-  scanner->SetTargetNumberOfPoints(100000);
+  scanner->SetTargetNumberOfPoints(points);
   scanner->SetNearOutlierFraction(nearOutlierFraction);
   scanner->SetOutlierFraction(outlierFraction);
-  scanner->SetRandomSeed(7);
+  scanner->SetRandomSeed(seed);
   vtkNew<vtkWLOPFilter> wlop;
   wlop->SetInputConnection(scanner->GetOutputPort());
+  wlop->SetParticleFraction(fraction);
   wlop->Update();
   const double threshold = 0.5 * 0.25 * scanner->GetNearOutlierRange() * 2.0 * std::sqrt(3.0);
   auto particles = vtkSmartPointer<vtkPolyData>::New();
@@ -303,6 +306,23 @@ TEST(MeanShiftOutlierRemoval, BoxOutliersOnSphereScanParticles)
   EXPECT_GT(r.Outliers, 200);
   EXPECT_GE(r.OutlierFraction(), 0.95);
   EXPECT_LE(r.InlierFraction(), 0.02);
+}
+
+// The small-scan case where the consolidation's residue grew (25k-point sphere, 1 % box outliers:
+// 0.92 % raw, 2.18 % consolidated): here the composite draws 2000 particles (20 % of 10k), so h
+// is large, and the question was whether the mean shift lets outlier particles through at that
+// coarse spacing. It does not: every particle off the sphere goes (measured 17 of 17; on the
+// 25k scan 21 of 21). The residue came from the normals at the scan's open boundary, not from this
+// stage (TestConsolidationOutliers). The inliers lost are the boundary particles of the band the
+// two views miss; at this spacing they are a larger share than at 100k (measured 5.3 %).
+TEST(MeanShiftOutlierRemoval, BoxOutliersOnSmallSphereScanParticles)
+{
+  auto particles = SphereScanParticles(0.0, 0.01, 10000, 3, 0.2);
+  ReportThresholds("small", particles);
+  const Removal r = Measure(particles, 3.0);
+  EXPECT_GT(r.Outliers, 10);
+  EXPECT_EQ(r.OutlierFraction(), 1.0);
+  EXPECT_LE(r.InlierFraction(), 0.07);
 }
 
 TEST(MeanShiftOutlierRemoval, OutputsAndCells)
