@@ -9,6 +9,7 @@ target_link_libraries(pcc_test_main PUBLIC PointCloudConsolidation GTest::gtest 
 set(pcc_tests
   TestAPSS
   TestAPSSRepulsion
+  TestConsolidationOutliers
   TestConsolidationSelection
   TestDepthRaster
   TestInterpolatoryUpsampling
