@@ -174,20 +174,23 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
 
   std::vector<double> shift(n);
   std::vector<double> neighborDistance(n);
+  std::vector<double> height(n);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       pcc::MeanShiftRelativeShifts(original.data(), current.data(), neighbors, begin, end,
-        shift.data(), neighborDistance.data());
+        shift.data(), neighborDistance.data(), height.data());
     });
   const double medianNeighborDistance = pcc::Median(neighborDistance);
   std::vector<unsigned char> isOutlier(n);
   std::vector<double> spacing(n);
+  std::vector<double> heightScale(n);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
-      pcc::MeanShiftClassify(shift.data(), neighborDistance.data(), medianNeighborDistance,
-        neighbors, this->ThresholdFactor, begin, end, isOutlier.data(), spacing.data());
+      pcc::MeanShiftClassify(shift.data(), neighborDistance.data(), height.data(),
+        medianNeighborDistance, neighbors, this->ThresholdFactor, begin, end, isOutlier.data(),
+        spacing.data(), heightScale.data());
     });
   for (vtkIdType i = 0; i < n; ++i)
   {

@@ -10,7 +10,11 @@
  * outlier near the surface moves no farther than that drift) and dbar = the median d of its
  * neighbours, a point is an outlier when d > ThresholdFactor (s) x dbar, or when its mean
  * distance to its neighbours exceeds s times the median of that over all points (a far cluster
- * of stray points shifts as a whole, but it is sparse). Kernels/MeanShift.h has the formulas,
+ * of stray points shifts as a whole, but it is sparse), or when its distance from its
+ * neighbours' least-squares plane exceeds s robust standard deviations of their own distances
+ * (1.4826 x their median, at least a twentieth of the spacing): a WLOP particle drawn from an
+ * outlier can stay a fraction of the spacing above the surface, where its shift is no larger
+ * than the surface's own drift. Kernels/MeanShift.h has the formulas,
  * docs/ALGORITHM.md why this reading. Defaults b = 3, k = 20, s = 3 (the paper's). With fewer
  * than k + 1 points every point uses all the others; a single point, or points that all
  * coincide, are no outliers (every figure is 0).

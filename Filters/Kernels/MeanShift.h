@@ -11,9 +11,21 @@
 //   what the raw shift |Delta_i| mostly measures, so it cannot tell the two apart.
 // - dbar_i = the median of d_j over j in N(i): the typical relative shift around x_i, computed
 //   locally so that it adapts to the spacing (the paper's remark).
+// - z_i = the distance of x_i from the least-squares plane of its neighbours (their centroid and
+//   smallest principal axis; x_i itself is not in the fit), and zbar_i = 1.4826 x the median of
+//   z_j over j in N(i): the robust standard deviation of the heights around x_i (for Gaussian
+//   heights the median of |z| is 0.674 sigma), but at least a twentieth of x_i's mean neighbour
+//   distance: on exactly flat or regular data the heights are rounding noise and their median
+//   no scale (a smooth surface's own sagitta over the neighbourhood is of that order, and the
+//   stray particles this is for stand 0.3 - 0.9 spacings off).
 // - x_i is an outlier when d_i > s dbar_i, or when it is isolated: its mean distance to its
 //   neighbours exceeds s times the median of that distance over all points (a cluster of stray
-//   points far from the surface shifts as a whole and has large dbar, but is sparse).
+//   points far from the surface shifts as a whole and has large dbar, but is sparse), or when it
+//   stands off its neighbours' plane: z_i > s zbar_i. The last catches what the shift misses
+//   where the particles are coarse: WLOP leaves a drawn outlier particle a fraction of the
+//   spacing above the surface (the attraction pulls it down, the particles below push it up),
+//   and there it moves no farther than the surface's own drift (measured in
+//   TestMeanShiftOutlierRemoval).
 // Strict comparisons keep points whose figures are all 0 (coincident neighbours) inliers.
 //
 // The functions work on ranges [begin, end) of point indices and write only the entries of their
@@ -23,6 +35,9 @@
 #define pcc_MeanShift_h
 
 #include "Statistics.h"
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -82,14 +97,62 @@ inline void MeanShiftStep(const double* in, const NeighborLists& neighbors, doub
   }
 }
 
+/// Robust standard deviation from the median of absolute values: sigma = 1.4826 median |z|.
+constexpr double MedianToSigma = 1.4826;
+
+/// The floor of zbar_i as a fraction of the mean neighbour distance (see the file comment).
+constexpr double HeightScaleFloor = 0.05;
+
+/**
+ * z_i of the file comment for point i: the distance of original[i] from the least-squares plane
+ * of its neighbours' original positions. 0 with fewer than 3 neighbours or when they all
+ * coincide; sums about the neighbours' first point (lengths of the order of the spacing only).
+ */
+inline double MeanShiftHeight(
+  const double* original, const NeighborLists& neighbors, std::int64_t i)
+{
+  const std::int64_t first = neighbors.Offsets[i];
+  const std::int64_t last = neighbors.Offsets[i + 1];
+  if (last - first < 3)
+  {
+    return 0.0;
+  }
+  const double* origin = original + 3 * neighbors.Ids[first];
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (std::int64_t n = first; n < last; ++n)
+  {
+    const double* p = original + 3 * neighbors.Ids[n];
+    centroid += Eigen::Vector3d(p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]);
+  }
+  const double count = static_cast<double>(last - first);
+  centroid /= count;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::int64_t n = first; n < last; ++n)
+  {
+    const double* p = original + 3 * neighbors.Ids[n];
+    const Eigen::Vector3d e =
+      Eigen::Vector3d(p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]) - centroid;
+    covariance += e * e.transpose();
+  }
+  if (covariance.trace() == 0.0)
+  {
+    return 0.0;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance / count);
+  const double* x = original + 3 * i;
+  const Eigen::Vector3d offset =
+    Eigen::Vector3d(x[0] - origin[0], x[1] - origin[1], x[2] - origin[2]) - centroid;
+  return std::abs(offset.dot(eigen.eigenvectors().col(0)));
+}
+
 /**
  * For the points [begin, end): relativeShift[i] = d_i (see the file comment) from the original
- * and shifted positions, and neighborDistance[i] = the mean distance of x_i^0 to its neighbours
- * (0 without neighbours).
+ * and shifted positions, neighborDistance[i] = the mean distance of x_i^0 to its neighbours
+ * (0 without neighbours) and height[i] = z_i (MeanShiftHeight).
  */
 inline void MeanShiftRelativeShifts(const double* original, const double* shifted,
   const NeighborLists& neighbors, std::int64_t begin, std::int64_t end, double* relativeShift,
-  double* neighborDistance)
+  double* neighborDistance, double* height)
 {
   for (std::int64_t i = begin; i < end; ++i)
   {
@@ -123,17 +186,19 @@ inline void MeanShiftRelativeShifts(const double* original, const double* shifte
     }
     relativeShift[i] = std::sqrt(d2);
     neighborDistance[i] = distance / count;
+    height[i] = MeanShiftHeight(original, neighbors, i);
   }
 }
 
 /**
  * The outlier test for the points [begin, end), from MeanShiftRelativeShifts' figures and the
- * median of neighborDistance over all points: spacing[i] = dbar_i, isOutlier[i] as in the file
- * comment with s = `threshold`.
+ * median of neighborDistance over all points: spacing[i] = dbar_i, heightScale[i] = zbar_i,
+ * isOutlier[i] as in the file comment with s = `threshold`.
  */
 inline void MeanShiftClassify(const double* relativeShift, const double* neighborDistance,
-  double medianNeighborDistance, const NeighborLists& neighbors, double threshold,
-  std::int64_t begin, std::int64_t end, unsigned char* isOutlier, double* spacing)
+  const double* height, double medianNeighborDistance, const NeighborLists& neighbors,
+  double threshold, std::int64_t begin, std::int64_t end, unsigned char* isOutlier, double* spacing,
+  double* heightScale)
 {
   std::vector<double> scratch;
   for (std::int64_t i = begin; i < end; ++i)
@@ -146,8 +211,17 @@ inline void MeanShiftClassify(const double* relativeShift, const double* neighbo
       scratch.push_back(relativeShift[neighbors.Ids[n]]);
     }
     spacing[i] = scratch.empty() ? 0.0 : PercentileInPlace(scratch, 50.0);
+    scratch.clear();
+    for (std::int64_t n = first; n < last; ++n)
+    {
+      scratch.push_back(height[neighbors.Ids[n]]);
+    }
+    heightScale[i] =
+      std::max(scratch.empty() ? 0.0 : MedianToSigma * PercentileInPlace(scratch, 50.0),
+        HeightScaleFloor * neighborDistance[i]);
     isOutlier[i] = relativeShift[i] > threshold * spacing[i] ||
-        neighborDistance[i] > threshold * medianNeighborDistance
+        neighborDistance[i] > threshold * medianNeighborDistance ||
+        height[i] > threshold * heightScale[i]
       ? 1
       : 0;
   }
@@ -160,6 +234,8 @@ struct MeanShiftResult
   std::vector<double> Shift;            ///< d_i
   std::vector<double> Spacing;          ///< dbar_i
   std::vector<double> NeighborDistance; ///< mean distance to the neighbours
+  std::vector<double> Height;           ///< z_i
+  std::vector<double> HeightScale;      ///< zbar_i
 };
 
 /**
@@ -183,11 +259,13 @@ inline MeanShiftResult MeanShiftOutliers(const std::vector<double>& xyz,
   result.Shift.resize(n);
   result.Spacing.resize(n);
   result.NeighborDistance.resize(n);
+  result.Height.resize(n);
+  result.HeightScale.resize(n);
   MeanShiftRelativeShifts(xyz.data(), current.data(), neighbors, 0, n, result.Shift.data(),
-    result.NeighborDistance.data());
-  MeanShiftClassify(result.Shift.data(), result.NeighborDistance.data(),
+    result.NeighborDistance.data(), result.Height.data());
+  MeanShiftClassify(result.Shift.data(), result.NeighborDistance.data(), result.Height.data(),
     Median(result.NeighborDistance), neighbors, threshold, 0, n, result.IsOutlier.data(),
-    result.Spacing.data());
+    result.Spacing.data(), result.HeightScale.data());
   return result;
 }
 

@@ -15,6 +15,7 @@
 #include "vtkPolyData.h"
 #include "vtkSampleShapeSource.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVirtualScanner.h"
 #include "vtkWLOPFilter.h"
@@ -138,12 +139,15 @@ TEST(MeanShiftKernel, StepAndSpacingOnATriangle)
   // neighbours (-0.5, -0.5, 0): (1.5, 1.5, 0); point 1 relative to (1, -0.5, 0): (-3, 1.5, 0).
   std::vector<double> relative(3);
   std::vector<double> distance(3);
+  std::vector<double> height(3, -1.0);
   pcc::MeanShiftRelativeShifts(
-    xyz.data(), out.data(), lists, 0, 3, relative.data(), distance.data());
+    xyz.data(), out.data(), lists, 0, 3, relative.data(), distance.data(), height.data());
   EXPECT_DOUBLE_EQ(relative[0], 1.5 * std::sqrt(2.0));
   EXPECT_DOUBLE_EQ(relative[1], std::sqrt(11.25));
   EXPECT_DOUBLE_EQ(distance[0], 2.0);
   EXPECT_DOUBLE_EQ(distance[1], 0.5 * (2.0 + std::sqrt(8.0)));
+  // Two neighbours define no plane: no height.
+  EXPECT_EQ(height[0], 0.0);
 }
 
 TEST(MeanShiftKernel, FarPointFlaggedGridClean)
@@ -194,6 +198,39 @@ TEST(MeanShiftKernel, FarPointFlaggedGridClean)
             << " of 40\n";
   // An interior point (5, 5) with k = 8 has a symmetric neighbourhood: it does not move at all.
   EXPECT_NEAR(clean.Shift[5 * 12 + 5], 0.0, 1e-12);
+}
+
+TEST(MeanShiftKernel, HeightAboveTheNeighboursPlane)
+{
+  // The 12 x 12 grid with one point 0.4 spacings above the middle of a cell: its eight nearest
+  // are grid points, whose plane is z = 0, so its height is exactly 0.4; the grid points' heights
+  // are rounding noise (the floor of the scale, a twentieth of the spacing, keeps them below it)
+  // or, with the raised point among their neighbours, about an eighth of 0.4.
+  std::vector<double> xyz;
+  for (int i = 0; i < 12; ++i)
+  {
+    for (int j = 0; j < 12; ++j)
+    {
+      xyz.insert(xyz.end(), { double(i), double(j), 0.0 });
+    }
+  }
+  xyz.insert(xyz.end(), { 5.5, 5.5, 0.4 });
+  const std::int64_t raised = 144;
+  const pcc::MeanShiftResult r = pcc::MeanShiftOutliers(xyz, BruteForceNeighbors(xyz, 8), 3, 3.0);
+  EXPECT_NEAR(r.Height[raised], 0.4, 1e-12);
+  EXPECT_GE(r.HeightScale[raised], 0.05 * r.NeighborDistance[raised]);
+  EXPECT_EQ(r.IsOutlier[raised], 1);
+  for (int i = 2; i <= 9; ++i)
+  {
+    for (int j = 2; j <= 9; ++j)
+    {
+      const std::size_t id = static_cast<std::size_t>(12 * i + j);
+      // (The shift test flags the two grid points the raised one pulls up most; the height
+      // test flags none.)
+      EXPECT_LT(r.Height[id], 0.1) << "grid point " << i << " " << j;
+      EXPECT_LE(r.Height[id], 3.0 * r.HeightScale[id]) << "grid point " << i << " " << j;
+    }
+  }
 }
 
 TEST(MeanShiftKernel, UniformRingClean)
@@ -283,10 +320,11 @@ void ReportThresholds(const char* label, vtkPolyData* cloud)
 }
 
 // The issue asks for >= 95 % of the outlier particles and <= 1 % of the inliers removed (near
-// outliers), >= 99 % (box outliers). Measured at s = 3 (docs/ALGORITHM.md): near 96.5 % / 1.28 %,
-// box 97.2 % / 1.6 %; the inliers lost are particles on the open boundary of the band the two
-// views miss (they drift inwards more than their one-sided neighbours). The paper's own reading
-// (the raw shift against the spread of the shifted neighbours) removes 0 % and 26 %.
+// outliers), >= 99 % (box outliers). Measured at s = 3: near 98.3 % / 1.28 % (96.5 % / 1.28 %
+// without the height test), box 97.2 % / 1.64 % (unchanged; docs/ALGORITHM.md); the inliers lost
+// are particles on the open boundary of the band the two views miss (they drift inwards more than
+// their one-sided neighbours). The paper's own reading (the raw shift against the spread of the
+// shifted neighbours) removes 0 % and 26 %.
 TEST(MeanShiftOutlierRemoval, NearOutliersOnSphereScanParticles)
 {
   // The paper's Fig. 10 mode: 20 % near outliers.
@@ -323,6 +361,57 @@ TEST(MeanShiftOutlierRemoval, BoxOutliersOnSmallSphereScanParticles)
   EXPECT_GT(r.Outliers, 10);
   EXPECT_EQ(r.OutlierFraction(), 1.0);
   EXPECT_LE(r.InlierFraction(), 0.07);
+}
+
+// Where the shift test alone leaks: the 2000 WLOP particles (8 %, the composite's rule for small
+// scans) of a 25k-point two-view scan of the two legs with 1 % box outliers, depth noise 0.2 % of
+// D, seed 1. IsOutlier = 1 for a particle farther than 1 % of D from the true surface (the
+// residue's measure). The particles left off the surface stand 0.3 - 0.9 spacings above it
+// (WLOP's attraction against the repulsion of the particles below), where they shift no more
+// than the surface's own drift on legs of radius 0.14 ~ 2.4 spacings. Measured at s = 3: the
+// shift and isolation tests remove 12 of 30 (40 %); with the height test 23 of 30 (77 %), the
+// inliers lost 1.68 % -> 1.98 %.
+TEST(MeanShiftOutlierRemoval, BoxOutliersOnSmallTwoLegsScanParticles)
+{
+  vtkNew<vtkSampleShapeSource> shape;
+  shape->SetShapeToTwoLegs();
+  shape->Update();
+  vtkNew<vtkVirtualScanner> scanner;
+  scanner->SetInputConnection(shape->GetOutputPort());
+  scanner->SetTargetNumberOfPoints(25000);
+  scanner->SetDepthNoise(0.002);
+  scanner->SetOutlierFraction(0.01);
+  scanner->SetRandomSeed(1);
+  scanner->Update();
+  vtkNew<vtkWLOPFilter> wlop;
+  wlop->SetInputConnection(scanner->GetOutputPort());
+  wlop->SetParticleFraction(2000.0 / scanner->GetOutput()->GetNumberOfPoints());
+  wlop->Update();
+  auto particles = vtkSmartPointer<vtkPolyData>::New();
+  particles->ShallowCopy(wlop->GetOutput());
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(shape->GetOutput());
+  locator->BuildLocator();
+  const double limit = 0.01 * vtkPointCloudUtilities::GetBoundingBoxDiagonal(shape->GetOutput());
+  const vtkIdType n = particles->GetNumberOfPoints();
+  vtkNew<vtkUnsignedCharArray> isOutlier;
+  isOutlier->SetName("IsOutlier");
+  isOutlier->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3], closest[3], d2;
+    vtkIdType cell;
+    int sub;
+    particles->GetPoint(i, x);
+    locator->FindClosestPoint(x, closest, cell, sub, d2);
+    isOutlier->SetValue(i, std::sqrt(d2) > limit ? 1 : 0);
+  }
+  particles->GetPointData()->AddArray(isOutlier);
+  ReportThresholds("legs ", particles);
+  const Removal r = Measure(particles, 3.0);
+  EXPECT_GT(r.Outliers, 20);
+  EXPECT_GE(r.OutlierFraction(), 0.65);
+  EXPECT_LE(r.InlierFraction(), 0.025);
 }
 
 TEST(MeanShiftOutlierRemoval, OutputsAndCells)
