@@ -1,6 +1,7 @@
 // The PCA normal of a neighbourhood: the eigenvector of the smallest eigenvalue of the covariance
 // of the points about their centroid, with a flatness value; and the local sheet of a point, which
-// also handles neighbourhoods that span the two sides of a thin part. Header-only, no VTK.
+// also handles neighbourhoods that span the two sides of a thin part; and the second-order
+// refinement of a one-sided normal (QuadricNormal). Header-only, no VTK.
 //
 // Coordinates are shifted by the first point of the neighbourhood before anything is summed, and
 // the covariance is taken about the centroid in a second pass, so a neighbourhood far from the
@@ -8,6 +9,7 @@
 #ifndef pcc_PCANormal_h
 #define pcc_PCANormal_h
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
@@ -415,6 +417,99 @@ SheetFitResult FitSheet(const double* xyz, const Index* ids, std::size_t count,
   }
   detail::CanonicalSign(result.Normal);
   return result;
+}
+
+/// Fewest points of QuadricNormal(): the six coefficients of the height quadric and a few more to
+/// average the noise over (below that the fit follows the noise).
+constexpr std::size_t QuadricMinimumPoints = 10;
+
+/// Smallest pivot of the LDLT of the quadric's normal equations, relative to the largest, at or
+/// below which QuadricNormal() gives up: the points do not pin a quadric down (they lie on a line
+/// or a conic of the frame's plane, or on too few lines), and its slope would be rounding. The
+/// coordinates are scaled to the unit disc, so a well-spread neighbourhood is far above it.
+constexpr double QuadricPivotRatio = 1e-9;
+
+/**
+ * Second-order refinement of the normal of a one-sided neighbourhood (the normal of a
+ * SheetFitResult that is not TwoSided): the gradient at `query` of the height quadric
+ * z = c0 + c1 u + c2 v + c3 u^2 + c4 u v + c5 v^2 fitted by least squares to the points
+ * ids[0 .. count-1], in the frame (a, b, `normal`) centred at the query and scaled by the largest
+ * distance from it to a point. The result, normalize(normal - c1 a - c2 b) with the canonical sign,
+ * replaces `normal` (unit on input).
+ *
+ * Why: the PCA plane is the best plane through the neighbourhood's centroid, so its normal is the
+ * surface's normal there, not at the query. Inside a patch the two nearly coincide, but at the open
+ * edge of a scanned patch the neighbours all lie on one side and the centroid is a neighbourhood
+ * radius inward: on a curved surface the PCA normal leans inward by about the surface's turn over
+ * that distance (on the particles of a 25k sphere scan, 7.9 degrees at the edge row, 0.5 inside).
+ * The quadric takes the curvature out, and its gradient at the query itself is the normal there.
+ * The price is variance: six coefficients from the same points instead of a plane's three.
+ *
+ * Returns false, leaving `normal` unchanged, for fewer than QuadricMinimumPoints points, points
+ * all at the query, or points that do not determine a quadric (QuadricPivotRatio).
+ */
+template<typename Index>
+bool QuadricNormal(
+  const double* xyz, const Index* ids, std::size_t count, const double query[3], double normal[3])
+{
+  if (count < QuadricMinimumPoints)
+  {
+    return false;
+  }
+  const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
+  // The frame's first axis across the normal's smallest component (never near parallel to it).
+  int smallest = 0;
+  n.cwiseAbs().minCoeff(&smallest);
+  const Eigen::Vector3d a = n.cross(Eigen::Vector3d::Unit(smallest)).normalized();
+  const Eigen::Vector3d b = n.cross(a);
+  auto offset = [&](std::size_t i)
+  {
+    const double* p = xyz + 3 * static_cast<std::size_t>(ids[i]);
+    return Eigen::Vector3d(p[0] - query[0], p[1] - query[1], p[2] - query[2]);
+  };
+  double scale = 0.0;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    scale = std::max(scale, offset(i).norm());
+  }
+  if (!(scale > 0.0))
+  {
+    return false;
+  }
+  // Normal equations of the scaled coordinates (|u|, |v|, |z| <= 1): small and well conditioned
+  // wherever the points spread over the disc.
+  Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const Eigen::Vector3d q = offset(i) / scale;
+    const double u = q.dot(a);
+    const double v = q.dot(b);
+    Eigen::Matrix<double, 6, 1> phi;
+    phi << 1.0, u, v, u * u, u * v, v * v;
+    gram.noalias() += phi * phi.transpose();
+    rhs.noalias() += phi * q.dot(n);
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(gram);
+  const Eigen::Matrix<double, 6, 1> pivots = ldlt.vectorD().cwiseAbs();
+  if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > QuadricPivotRatio * pivots.maxCoeff()))
+  {
+    return false;
+  }
+  const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
+  // The slope is the same in scaled and world units (u, v and z share the scale).
+  Eigen::Vector3d g = n - c[1] * a - c[2] * b;
+  if (!g.allFinite())
+  {
+    return false;
+  }
+  g.normalize();
+  for (int k = 0; k < 3; ++k)
+  {
+    normal[k] = g[k];
+  }
+  detail::CanonicalSign(normal);
+  return true;
 }
 
 } // namespace pcc

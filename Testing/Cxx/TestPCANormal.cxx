@@ -423,3 +423,183 @@ TEST(PCANormal, SheetOfAPoint)
             << ", resolved " << resolved.TwoSided << " (PCA axis only " << pcaOnly.TwoSided
             << "), sparse " << sparse.TwoSided << " of 300\n";
 }
+
+namespace
+{
+
+// Angle in radians between two unit vectors taken as lines (the canonical sign may flip either).
+double LineAngleRadians(const Vec& a, const Vec& b)
+{
+  return std::atan2(LineAngle(a, b), std::abs(Dot(a, b)));
+}
+
+// Mean angle error (radians) of the PCA normal and of its quadric refinement at the edge of a
+// one-sided patch of the unit sphere: the query at polar angle 0.6 and its `count` neighbours drawn
+// uniformly over the half of the geodesic disc of radius `rho` around it that lies towards the
+// pole (the scanned side of an open edge), radial noise `sigma`.
+struct EdgeErrors
+{
+  double PCA = 0.0;
+  double Quadric = 0.0;
+  int Refined = 0;
+};
+
+EdgeErrors SphereEdgeErrors(int trials, int count, double rho, double sigma)
+{
+  const Vec q = { std::sin(0.6), 0.0, std::cos(0.6) };
+  const Vec towardsEdge = { std::cos(0.6), 0.0, -std::sin(0.6) }; // increasing polar angle
+  const Vec along = { 0.0, 1.0, 0.0 };
+  EdgeErrors errors;
+  for (int trial = 0; trial < trials; ++trial)
+  {
+    pcc::CounterRandom random(11, static_cast<std::uint64_t>(trial), 0);
+    std::vector<double> xyz(q.begin(), q.end());
+    while (static_cast<int>(xyz.size()) < 3 * (count + 1))
+    {
+      const double s = rho * (2.0 * random.Uniform() - 1.0);
+      const double t = rho * (2.0 * random.Uniform() - 1.0);
+      const double d = std::sqrt(s * s + t * t);
+      if (s > 0.0 || d > rho || d == 0.0)
+      {
+        continue;
+      }
+      const double radius = 1.0 + sigma * random.Gaussian();
+      for (int c = 0; c < 3; ++c)
+      {
+        const double direction = (s * towardsEdge[c] + t * along[c]) / d;
+        xyz.push_back(radius * (std::cos(d) * q[c] + std::sin(d) * direction));
+      }
+    }
+    std::vector<int> ids(static_cast<std::size_t>(count + 1));
+    for (int i = 0; i <= count; ++i)
+    {
+      ids[i] = i;
+    }
+    const pcc::PCANormalResult pca = pcc::PCANormal(xyz.data(), ids.data(), ids.size());
+    double normal[3] = { pca.Normal[0], pca.Normal[1], pca.Normal[2] };
+    errors.Refined += pcc::QuadricNormal(xyz.data(), ids.data(), ids.size(), xyz.data(), normal);
+    const Vec truth = Normalized(ToVec(xyz.data()));
+    errors.PCA += LineAngleRadians(ToVec(pca.Normal), truth) / trials;
+    errors.Quadric += LineAngleRadians(ToVec(normal), truth) / trials;
+  }
+  return errors;
+}
+
+} // namespace
+
+TEST(PCANormal, QuadricNormalOfAnExactQuadric)
+{
+  // z = 0.3 x^2 + 0.2 x y - 0.1 y^2 + 0.05 x + 0.02 y, sampled only on one side of the query (an
+  // open edge), in the frame of the z axis: the height quadric is the surface itself, so its
+  // gradient at the query is exact to rounding, while the PCA normal leans towards the points.
+  auto height = [](double x, double y)
+  { return 0.3 * x * x + 0.2 * x * y - 0.1 * y * y + 0.05 * x + 0.02 * y; };
+  const double qx = 0.4;
+  const double qy = 0.1;
+  std::vector<double> xyz = { qx, qy, height(qx, qy) };
+  pcc::CounterRandom random(12, 0, 0);
+  while (xyz.size() < 3 * 21)
+  {
+    const double x = qx - 0.3 * random.Uniform();
+    const double y = qy + 0.3 * (2.0 * random.Uniform() - 1.0);
+    xyz.insert(xyz.end(), { x, y, height(x, y) });
+  }
+  std::vector<int> ids(21);
+  for (int i = 0; i < 21; ++i)
+  {
+    ids[i] = i;
+  }
+  const Vec truth =
+    Normalized({ -(0.6 * qx + 0.2 * qy + 0.05), -(0.2 * qx - 0.2 * qy + 0.02), 1.0 });
+  double normal[3] = { 0.0, 0.0, 1.0 };
+  ASSERT_TRUE(pcc::QuadricNormal(xyz.data(), ids.data(), ids.size(), xyz.data(), normal));
+  EXPECT_LT(LineAngleRadians(ToVec(normal), truth), 1e-12);
+  EXPECT_NEAR(std::sqrt(Dot(ToVec(normal), ToVec(normal))), 1.0, 1e-15);
+  EXPECT_GT(normal[2], 0.0); // canonical sign
+
+  // From the PCA frame (tilted, so the surface is no longer exactly a height quadric in it) the
+  // refinement is still far closer than the PCA normal it starts from (0.0018 rad against 0.087
+  // measured).
+  const pcc::PCANormalResult pca = pcc::PCANormal(xyz.data(), ids.data(), ids.size());
+  std::copy_n(pca.Normal, 3, normal);
+  ASSERT_TRUE(pcc::QuadricNormal(xyz.data(), ids.data(), ids.size(), xyz.data(), normal));
+  const double pcaError = LineAngleRadians(ToVec(pca.Normal), truth);
+  const double quadricError = LineAngleRadians(ToVec(normal), truth);
+  std::cout << "[ exact quadric ] PCA " << pcaError << " rad, refined from the PCA frame "
+            << quadricError << " rad\n";
+  EXPECT_GT(pcaError, 0.03);
+  EXPECT_LT(quadricError, 0.04 * pcaError);
+
+  // Far from the origin, the same: the fit is centred at the query.
+  std::vector<double> shifted = xyz;
+  for (std::size_t i = 0; i < shifted.size(); ++i)
+  {
+    shifted[i] += (i % 3 == 0 ? 1e6 : -2e6);
+  }
+  double far[3] = { 0.0, 0.0, 1.0 };
+  ASSERT_TRUE(pcc::QuadricNormal(shifted.data(), ids.data(), ids.size(), shifted.data(), far));
+  EXPECT_LT(LineAngleRadians(ToVec(far), truth), 1e-8);
+}
+
+TEST(PCANormal, QuadricNormalAtTheEdgeOfASpherePatch)
+{
+  // The case the refinement is for: the particles at the open edge of a scanned patch (20
+  // neighbours, all on the inner side). Half-disc of geodesic radius 0.2 on the unit sphere (the
+  // neighbourhood of a coarse particle set, spacing about 0.1). Measured mean errors over 200
+  // patches: exact 4.04 degrees (PCA) against 0.016 (quadric); with radial noise 1 % of the
+  // neighbourhood's radius 4.04 against 1.49, the variance of six coefficients from 21 points.
+  const EdgeErrors exact = SphereEdgeErrors(200, 20, 0.2, 0.0);
+  const EdgeErrors noisy = SphereEdgeErrors(200, 20, 0.2, 0.002);
+  std::cout << "[ sphere edge ] mean error (degrees) exact: PCA " << exact.PCA * 180 / M_PI
+            << ", quadric " << exact.Quadric * 180 / M_PI << "; noise 0.002: PCA "
+            << noisy.PCA * 180 / M_PI << ", quadric " << noisy.Quadric * 180 / M_PI << "\n";
+  EXPECT_EQ(exact.Refined, 200);
+  EXPECT_EQ(noisy.Refined, 200);
+  EXPECT_GT(exact.PCA, 0.05);
+  EXPECT_LT(exact.Quadric, 0.01 * exact.PCA);
+  EXPECT_LT(noisy.Quadric, 0.5 * noisy.PCA);
+}
+
+TEST(PCANormal, QuadricNormalRefusesWhatDoesNotDetermineAQuadric)
+{
+  const double unchanged[3] = { 0.0, 0.6, 0.8 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  auto refuses = [&](const std::vector<double>& xyz, const double* query)
+  {
+    std::vector<int> ids(xyz.size() / 3);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+    {
+      ids[i] = static_cast<int>(i);
+    }
+    double normal[3] = { unchanged[0], unchanged[1], unchanged[2] };
+    const bool refined = pcc::QuadricNormal(xyz.data(), ids.data(), ids.size(), query, normal);
+    return !refined && ToVec(normal) == ToVec(unchanged);
+  };
+  // Too few points (9, well spread over the frame's plane); 10 of the same spread are enough.
+  std::vector<double> spread;
+  for (int i = 0; i < 10; ++i)
+  {
+    const double r = 0.1 * (i + 1);
+    spread.insert(spread.end(),
+      { r * std::cos(2.4 * i), 0.8 * r * std::sin(2.4 * i), -0.6 * r * std::sin(2.4 * i) });
+  }
+  EXPECT_FALSE(refuses(spread, origin));
+  spread.resize(27);
+  EXPECT_TRUE(refuses(spread, origin));
+  // All at one place away from the query, and all at the query.
+  EXPECT_TRUE(refuses(std::vector<double>(3 * 12, 2.5), origin));
+  const std::vector<double> at(3 * 12, 2.5);
+  EXPECT_TRUE(refuses(at, at.data()));
+  // On a line through the query, and on a circle of the frame's plane around it (u^2 + v^2 is
+  // constant: the constant and the two squares cannot be told apart).
+  std::vector<double> line;
+  std::vector<double> circle;
+  for (int i = 0; i < 15; ++i)
+  {
+    line.insert(line.end(), { 0.1 * i, 0.0, 0.0 });
+    circle.insert(
+      circle.end(), { std::cos(0.4 * i), 0.8 * std::sin(0.4 * i), -0.6 * std::sin(0.4 * i) });
+  }
+  EXPECT_TRUE(refuses(line, origin));
+  EXPECT_TRUE(refuses(circle, origin));
+}
