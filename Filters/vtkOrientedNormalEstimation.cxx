@@ -60,6 +60,7 @@ struct EstimateNormals
   int K;
   double SearchRadius; // where the k-nearest search starts
   double Radius;       // of the PCA neighbourhood; 0 = the k nearest
+  bool Quadric;        // refine one-sided normals to the quadric's gradient
   pcc::NeighborGraph& Graph;
   std::vector<double>& Normals;
   std::vector<float>& Confidence;
@@ -69,8 +70,8 @@ struct EstimateNormals
   vtkAlgorithm* Filter;
 
   EstimateNormals(const std::vector<double>& points, vtkStaticPointLocator* locator, int k,
-    double searchRadius, double radius, pcc::NeighborGraph& graph, std::vector<double>& normals,
-    std::vector<float>& confidence, std::vector<unsigned char>& valid,
+    double searchRadius, double radius, bool quadric, pcc::NeighborGraph& graph,
+    std::vector<double>& normals, std::vector<float>& confidence, std::vector<unsigned char>& valid,
     std::vector<unsigned char>& twoSided, std::vector<double>& projected, vtkAlgorithm* filter)
     : Points(points)
     , NumberOfPoints(static_cast<vtkIdType>(points.size() / 3))
@@ -78,6 +79,7 @@ struct EstimateNormals
     , K(k)
     , SearchRadius(searchRadius)
     , Radius(radius)
+    , Quadric(quadric)
     , Graph(graph)
     , Normals(normals)
     , Confidence(confidence)
@@ -180,6 +182,11 @@ struct EstimateNormals
           pcc::FitSheet(xyz, neighborhood.data(), neighborhood.size(), pca, x, scratch, &nearPCA);
         std::copy_n(sheet.Normal, 3, normal);
         std::copy_n(sheet.Projection, 3, projected);
+        // A two-sided neighbourhood has no single height function; its refitted normal stays.
+        if (this->Quadric && !sheet.TwoSided)
+        {
+          pcc::QuadricNormal(xyz, neighborhood.data(), neighborhood.size(), x, normal);
+        }
         this->Confidence[i] = static_cast<float>(sheet.Confidence);
         this->TwoSided[i] = sheet.TwoSided ? 1 : 0;
       }
@@ -220,6 +227,38 @@ double StartingRadius(vtkPointSet* input, vtkStaticPointLocator* locator, int k)
 }
 
 } // namespace
+
+//------------------------------------------------------------------------------
+const char* vtkOrientedNormalEstimation::GetFitOrderName(int order)
+{
+  switch (order)
+  {
+    case PLANE_FIT:
+      return "plane";
+    case QUADRIC_FIT:
+      return "quadric";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkOrientedNormalEstimation::SetFitOrderByName(const char* name)
+{
+  if (!name)
+  {
+    return false;
+  }
+  for (int order = PLANE_FIT; order <= QUADRIC_FIT; ++order)
+  {
+    if (std::strcmp(name, GetFitOrderName(order)) == 0)
+    {
+      this->SetFitOrder(order);
+      return true;
+    }
+  }
+  return false;
+}
 
 //------------------------------------------------------------------------------
 const char* vtkOrientedNormalEstimation::GetOrientationModeName(int mode)
@@ -330,7 +369,7 @@ int vtkOrientedNormalEstimation::RequestData(
   std::vector<double> projected(3 * static_cast<std::size_t>(n));
   this->UpdateProgress(0.0);
   EstimateNormals estimate(points, locator, k, StartingRadius(input, locator, k), this->Radius,
-    graph, normals, confidence, valid, twoSided, projected, this);
+    this->FitOrder == QUADRIC_FIT, graph, normals, confidence, valid, twoSided, projected, this);
   // In blocks, for the progress; each point is computed on its own, so the blocks change nothing.
   for (int block = 0; block < ProgressBlocks; ++block)
   {
@@ -512,6 +551,7 @@ void vtkOrientedNormalEstimation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "FitOrder: " << GetFitOrderName(this->FitOrder) << "\n";
   os << indent << "OrientationMode: " << GetOrientationModeName(this->OrientationMode) << "\n";
   os << indent << "Viewpoint: (" << this->Viewpoint[0] << ", " << this->Viewpoint[1] << ", "
      << this->Viewpoint[2] << ")\n";

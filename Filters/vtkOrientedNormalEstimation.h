@@ -12,7 +12,9 @@
  *    Where that neighbourhood spans both sides of a thin part (a plate thinner than the
  *    neighbourhood is wide), the two sides are separated and the normal is refitted to them
  *    (pcc::FitSheet). Each point is also projected along its normal onto its own side, near the
- *    plane of its 7 nearest neighbours, for step 2.
+ *    plane of its 7 nearest neighbours, for step 2. With FitOrder QUADRIC_FIT, the normal of a
+ *    one-sided neighbourhood is then refined to the gradient at the point of a height quadric
+ *    (pcc::QuadricNormal): right at the open edge of a patch, where the PCA normal leans inward.
  * 2. OrientationMode MINIMUM_SPANNING_TREE (the default): a minimum spanning tree of the graph of
  *    the NumberOfNeighbors nearest neighbours (always this graph, also when Radius is set) carries
  *    the sign from point to point along the edges where it is least ambiguous, between the
@@ -65,6 +67,12 @@ public:
     UNORIENTED = 2
   };
 
+  enum FitOrders
+  {
+    PLANE_FIT = 1,
+    QUADRIC_FIT = 2
+  };
+
   ///@{
   /**
    * Number of nearest neighbours (besides the point itself) of the PCA and of the orientation
@@ -83,6 +91,34 @@ public:
   vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Radius, double);
   ///@}
+
+  ///@{
+  /**
+   * The surface fitted to a one-sided neighbourhood. PLANE_FIT: the PCA normal, the normal of the
+   * best plane through the neighbourhood's centroid. QUADRIC_FIT: that normal refined to the
+   * gradient, at the point itself, of a least-squares height quadric over the PCA plane
+   * (pcc::QuadricNormal), which stays right at the open edge of a patch on a curved surface, where
+   * all neighbours lie on one side and the PCA normal leans towards them; it needs at least 10
+   * points and a neighbourhood that is not two-sided, and is noisier elsewhere (six coefficients
+   * from the same points). Default PLANE_FIT; vtkIterativeConsolidation uses QUADRIC_FIT on its
+   * particles.
+   */
+  vtkSetClampMacro(FitOrder, int, PLANE_FIT, QUADRIC_FIT);
+  vtkGetMacro(FitOrder, int);
+  void SetFitOrderToPlane() { this->SetFitOrder(PLANE_FIT); }
+  void SetFitOrderToQuadric() { this->SetFitOrder(QUADRIC_FIT); }
+  ///@}
+
+  /**
+   * Short name of a fit order: "plane", "quadric"; nullptr for any other value.
+   */
+  static const char* GetFitOrderName(int order);
+
+  /**
+   * Select the fit order by its short name (as GetFitOrderName() spells it, case-sensitive).
+   * Returns false, leaving it unchanged, for an unknown or null name.
+   */
+  bool SetFitOrderByName(const char* name);
 
   ///@{
   /**
@@ -152,6 +188,7 @@ protected:
 
   int NumberOfNeighbors = 20;
   double Radius = 0.0;
+  int FitOrder = PLANE_FIT;
   int OrientationMode = MINIMUM_SPANNING_TREE;
   double Viewpoint[3] = { 0.0, 0.0, 0.0 };
   vtkTypeBool FlipNormals = false;

@@ -20,6 +20,19 @@
         </DataTypeDomain>
         <Documentation>The points (at least 3, not all on a line).</Documentation>
       </InputProperty>
+      <IntVectorProperty name="FitOrder" command="SetFitOrder" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Plane (PCA)"/>
+          <Entry value="2" text="Quadric"/>
+        </EnumerationDomain>
+        <Documentation>
+          Plane (PCA): the normal of the best plane through the neighbourhood (the default). Quadric:
+          that normal refined to the slope, at the point itself, of a least-squares height quadric
+          over the plane; right at the open edge of a scanned patch on a curved surface, where all
+          neighbours lie on one side and the PCA normal leans towards them, but noisier elsewhere.
+          Iterative Consolidation uses Quadric on its particles.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="OrientationMode" command="SetOrientationMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Minimum Spanning Tree"/>
@@ -61,6 +74,9 @@
         <SimpleIdTypeInformationHelper/>
         <Documentation>Connected parts of the neighbour graph (Minimum Spanning Tree mode).</Documentation>
       </IdTypeVectorProperty>
+      <PropertyGroup label="Fit">
+        <Property name="FitOrder"/>
+      </PropertyGroup>
       <PropertyGroup label="Orientation">
         <Property name="OrientationMode"/>
         <Property name="Viewpoint"/>

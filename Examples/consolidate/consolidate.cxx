@@ -110,6 +110,9 @@ const char* const WlopUsage = R"(usage: consolidate wlop IN -o OUT [options]
 
 const char* const NormalsUsage = R"(usage: consolidate normals IN -o OUT [options]
   --k K              neighbours of the PCA fit (default 20)
+  --fit F            plane (default: the PCA normal) or quadric (refined to the slope of a
+                     height quadric at the point: right at the open edge of a curved patch,
+                     noisier elsewhere; what the consolidation uses on its particles)
   --orientation O    mst (default: consistent over a minimum spanning tree, outward), viewpoint
                      (towards --viewpoint) or none (as computed)
   --viewpoint X,Y,Z  the point normals face with --orientation viewpoint (default 0,0,0)
@@ -504,6 +507,11 @@ vtkSmartPointer<vtkOrientedNormalEstimation> MakeNormals(const Arguments& args)
 {
   auto normals = vtkSmartPointer<vtkOrientedNormalEstimation>::New();
   normals->SetNumberOfNeighbors(static_cast<int>(args.Integer("k", 20, 2, 256)));
+  const std::string fit = args.String("fit", "plane");
+  if (!normals->SetFitOrderByName(fit.c_str()))
+  {
+    throw UsageError("--fit: unknown fit '" + fit + "'");
+  }
   const std::string orientation = args.String("orientation", "mst");
   if (!normals->SetOrientationModeByName(orientation.c_str()))
   {
@@ -829,9 +837,10 @@ int main(int argc, char** argv)
       { Wlop, { "output", "fraction", "particles", "mu", "radius", "iterations", "seed" },
         { "even-start", "no-projection" }, WlopUsage } },
     { "normals",
-      { NormalsCommand, { "output", "k", "orientation", "viewpoint" }, { "flip" }, NormalsUsage } },
+      { NormalsCommand, { "output", "k", "fit", "orientation", "viewpoint" }, { "flip" },
+        NormalsUsage } },
     { "repulse",
-      { Repulse, { "output", "iterations", "mu", "radius", "k", "orientation", "viewpoint" },
+      { Repulse, { "output", "iterations", "mu", "radius", "k", "fit", "orientation", "viewpoint" },
         { "arc-length", "flip" }, RepulseUsage } },
     { "run",
       { RunCommand,

@@ -1,7 +1,8 @@
 // vtkOrientedNormalEstimation on scans with a known answer (vtkVirtualScanner's TrueNormals): a
 // torus, a trefoil-knot tube, a thin plate (dense and sparse, where neighbourhoods span both
 // sides) and the two-legged body, plus the orientation kernel's edge rule against Hoppe's, the
-// modes, small and degenerate inputs, bad input, abort, and determinism across thread counts.
+// modes, the quadric fit (at the edge of an open patch and on raw scans), small and degenerate
+// inputs, bad input, abort, and determinism across thread counts.
 #include "TestHelpers.h"
 #include "vtkOrientedNormalEstimation.h"
 
@@ -27,6 +28,7 @@
 
 #include "Kernels/NormalOrientation.h"
 #include "Kernels/Random.h"
+#include "Kernels/Statistics.h"
 
 #include <gtest/gtest.h>
 
@@ -197,6 +199,12 @@ TEST(OrientedNormalEstimation, Defaults)
   EXPECT_EQ(filter->GetRadius(), 0.0);
   EXPECT_EQ(filter->GetOrientationMode(), vtkOrientedNormalEstimation::MINIMUM_SPANNING_TREE);
   EXPECT_EQ(filter->GetFlipNormals(), 0);
+  EXPECT_EQ(filter->GetFitOrder(), vtkOrientedNormalEstimation::PLANE_FIT);
+  EXPECT_STREQ(vtkOrientedNormalEstimation::GetFitOrderName(2), "quadric");
+  EXPECT_TRUE(filter->SetFitOrderByName("quadric"));
+  EXPECT_EQ(filter->GetFitOrder(), vtkOrientedNormalEstimation::QUADRIC_FIT);
+  EXPECT_FALSE(filter->SetFitOrderByName("jet"));
+  EXPECT_EQ(vtkOrientedNormalEstimation::GetFitOrderName(0), nullptr);
   EXPECT_STREQ(vtkOrientedNormalEstimation::GetOrientationModeName(0), "mst");
   EXPECT_TRUE(filter->SetOrientationModeByName("none"));
   EXPECT_EQ(filter->GetOrientationMode(), vtkOrientedNormalEstimation::UNORIENTED);
@@ -253,6 +261,35 @@ TEST(OrientedNormalEstimation, TwoLegsTwoViews)
   std::cout << "twolegs: " << out->GetNumberOfPoints() << " points, agreement " << agreement
             << ", components " << filter->GetNumberOfComponents() << "\n";
   EXPECT_GE(agreement, 0.995);
+}
+
+// Angle errors (degrees, between the lines of the normal and TrueNormals, so the sign does not
+// count): mean and 95th percentile.
+struct AngleErrors
+{
+  double Mean = 0.0;
+  double P95 = 0.0;
+};
+
+AngleErrors Angles(vtkPolyData* pd)
+{
+  vtkDataArray* normals = pd->GetPointData()->GetNormals();
+  vtkDataArray* truth = pd->GetPointData()->GetArray("TrueNormals");
+  std::vector<double> angles;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double n[3], t[3];
+    normals->GetTuple(i, n);
+    truth->GetTuple(i, t);
+    double c[3];
+    vtkMath::Cross(n, t, c);
+    angles.push_back(
+      vtkMath::DegreesFromRadians(std::atan2(vtkMath::Norm(c), std::abs(vtkMath::Dot(n, t)))));
+  }
+  AngleErrors errors;
+  errors.Mean = pcc::Mean(angles);
+  errors.P95 = pcc::Percentile(angles, 95.0);
+  return errors;
 }
 
 TEST(OrientedNormalEstimation, ThinPlate)
@@ -732,5 +769,106 @@ TEST(OrientedNormalEstimation, SameOutputForOneAndTwoThreads)
     vtkPointCloudUtilities::ConfigureThreads(0);
     ASSERT_EQ(one.size(), two.size());
     EXPECT_TRUE(one == two);
+  }
+}
+
+TEST(OrientedNormalEstimation, QuadricFitStaysRightAtTheEdgeOfAPatch)
+{
+  // 2000 noise-free points on the cap of the unit sphere within polar angle 1 (a Fibonacci
+  // lattice; spacing about 0.04, like the particles of a small scan): at the open edge all 20
+  // neighbours lie inward and the PCA normal leans with them; the quadric's does not (measured
+  // mean error over the 145 points beyond polar angle 0.96: 2.09 degrees against 0.0054; inside
+  // 0.20 against 0.0045).
+  const int n = 2000;
+  const double capArea = 2.0 * vtkMath::Pi() * (1.0 - std::cos(1.0));
+  std::vector<double> xyz;
+  std::vector<double> polar;
+  for (int i = 0; i < n; ++i)
+  {
+    const double z = 1.0 - (i + 0.5) * capArea / (2.0 * vtkMath::Pi() * n);
+    const double r = std::sqrt(1.0 - z * z);
+    const double phi = 2.399963229728653 * i; // the golden angle
+    xyz.insert(xyz.end(), { r * std::cos(phi), r * std::sin(phi), z });
+    polar.push_back(std::acos(z));
+  }
+  double edge[2] = { 0.0, 0.0 };
+  double inside[2] = { 0.0, 0.0 };
+  int edgeCount = 0;
+  for (int order :
+    { vtkOrientedNormalEstimation::PLANE_FIT, vtkOrientedNormalEstimation::QUADRIC_FIT })
+  {
+    vtkNew<vtkOrientedNormalEstimation> filter;
+    filter->SetFitOrder(order);
+    auto out = Estimate(Cloud(xyz), filter);
+    vtkDataArray* normals = out->GetPointData()->GetNormals();
+    edgeCount = 0;
+    int insideCount = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      double m[3];
+      normals->GetTuple(i, m);
+      const double angle = vtkMath::DegreesFromRadians(std::acos(std::min(
+        1.0, std::abs(m[0] * xyz[3 * i] + m[1] * xyz[3 * i + 1] + m[2] * xyz[3 * i + 2]))));
+      ASSERT_GT(m[0] * xyz[3 * i] + m[1] * xyz[3 * i + 1] + m[2] * xyz[3 * i + 2], 0.0) << i;
+      if (polar[i] > 0.96)
+      {
+        edge[order - 1] += angle;
+        ++edgeCount;
+      }
+      else if (polar[i] < 0.8)
+      {
+        inside[order - 1] += angle;
+        ++insideCount;
+      }
+    }
+    edge[order - 1] /= edgeCount;
+    inside[order - 1] /= insideCount;
+  }
+  std::cout << "cap, " << edgeCount << " edge points: mean error plane " << edge[0]
+            << " deg, quadric " << edge[1] << " deg; inside plane " << inside[0] << ", quadric "
+            << inside[1] << "\n";
+  EXPECT_GT(edge[0], 1.0);
+  EXPECT_LT(edge[1], 0.05 * edge[0]);
+  EXPECT_LT(inside[1], 0.05);
+}
+
+TEST(OrientedNormalEstimation, FitOrderOnRawScans)
+{
+  // The quadric fit on raw scans (depth noise 0.1 % of the diagonal), where the noise, not the
+  // curvature, sets the error: signs as good, angle errors within +-8 % of the plane's either way
+  // (measured mean / p95 degrees, plane -> quadric: sphere 25k 2.46 / 5.80 -> 2.58 / 6.15, torus
+  // 50k 3.12 / 6.68 -> 3.32 / 7.18, two-legs 25k 2.86 / 6.14 -> 2.76 / 5.98, plate 20k
+  // 3.47 / 4.70 -> 3.01 / 4.70; also trefoil 50k 4.51 -> 4.39, two-legs 100k 5.23 -> 5.45). Hence
+  // the plane as the default; the quadric pays off on the particles, where the noise is gone and
+  // the patch edges remain (TestConsolidationOutliers).
+  struct Case
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPolyData> Scan;
+  };
+  const std::vector<Case> cases = {
+    { "sphere 25k", Scan(Shape(vtkSampleShapeSource::SPHERE), { 25000, 2, 0.0 }) },
+    { "torus 50k", Scan(Shape(vtkSampleShapeSource::TORUS), { 50000, 4, 35.0 }) },
+    { "two-legs 25k", Scan(Shape(vtkSampleShapeSource::TWO_LEGS), { 25000, 2, 0.0 }) },
+    { "plate 20k", Scan(ThinPlate(0.02), { 20000, 2, 0.0 }) },
+  };
+  for (const Case& test : cases)
+  {
+    AngleErrors errors[2];
+    for (int order :
+      { vtkOrientedNormalEstimation::PLANE_FIT, vtkOrientedNormalEstimation::QUADRIC_FIT })
+    {
+      vtkNew<vtkOrientedNormalEstimation> filter;
+      filter->SetFitOrder(order);
+      auto out = Estimate(test.Scan, filter);
+      const double agreement = Agreement(out);
+      errors[order - 1] = Angles(out);
+      std::cout << test.Name << ", " << vtkOrientedNormalEstimation::GetFitOrderName(order)
+                << ": agreement " << agreement << ", angle mean " << errors[order - 1].Mean
+                << " deg, p95 " << errors[order - 1].P95 << "\n";
+      EXPECT_GE(agreement, 0.995) << test.Name << ", order " << order;
+    }
+    EXPECT_LT(errors[1].Mean, 1.15 * errors[0].Mean) << test.Name;
+    EXPECT_GT(errors[1].Mean, 0.8 * errors[0].Mean) << test.Name;
   }
 }
