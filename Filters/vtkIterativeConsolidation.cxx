@@ -420,7 +420,12 @@ int vtkIterativeConsolidation::RequestData(
     }
 
     // 3. Oriented normals on all particles.
+    // The quadric fit: the particles at the open edge of a scanned patch have all their neighbours
+    // on one side, where the PCA normal leans inwards; the repulsion's sphere fits then come out
+    // too flat and carry the extrapolated front off the surface, farther each pass
+    // (TestConsolidationOutliers).
     vtkNew<vtkOrientedNormalEstimation> normals;
+    normals->SetFitOrderToQuadric();
     normals->SetInputData(particles);
     if (!(error = runner.Run(normals, base + 0.35 * share, base + 0.45 * share)).empty())
     {

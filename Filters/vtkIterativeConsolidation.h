@@ -14,7 +14,8 @@
  * 2. pass 0 only, with EnableOutlierRemoval: the mean-shift outlier test on the particles
  *    (vtkMeanShiftOutlierRemoval), then every point of P farther than h from the up-sampled clean
  *    particles leaves P (vtkConsolidationSelection, RemoveFar);
- * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST);
+ * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST, with the quadric fit,
+ *    which stays right at the open edge of the scanned patch);
  * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion),
  *    which extrapolates the surface into the regions the scanner missed;
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);

@@ -52,7 +52,13 @@ void Print(const char* label, vtkPointCloudQuality* q)
 // seed 3: 2000 particles (20 %), h = 0.20, the coarse regime of the plugin's 25k scan. Measured
 // with the PCA normals: raw residue 0.94 %, consolidated 0.50 % but 1.87 % of the final particles
 // beyond 1 % of the diagonal, p95 distance 0.167 % -> 0.225 %. With normals from a second-order
-// fit: 0 % and 0 %, p95 0.043 %, hole fill 21 % -> 26 %.
+// fit: 0 % and 0 %, p95 0.043 %, hole fill 21 % -> 26 %. Those figures predate the wake
+// (WakeFactor 2, the default since): with it the PCA normals are far worse (residue 29 %, 15 % of
+// the particles beyond 1 %, p95 2.39 %), and the quadric fit (vtkOrientedNormalEstimation
+// QUADRIC_FIT, on the particles) gives residue 0 % and 0 %, mean 0.038 %, hole fill 100 %, but p95
+// 0.129 %: the band the two views miss is filled now, by extrapolation, and less accurately than
+// the scanned part (without the wake the quadric fit gives p95 0.043 % at 23 % fill). So the p95
+// must improve on the raw scan's, not halve it.
 TEST(ConsolidationOutliers, SmallSphereScanEndsCleanerThanItStarts)
 {
   vtkNew<vtkSampleShapeSource> sphere;
@@ -80,6 +86,6 @@ TEST(ConsolidationOutliers, SmallSphereScanEndsCleanerThanItStarts)
   Print("particles   ", particles);
   EXPECT_LE(after->GetOutlierResidue(), 0.001);
   EXPECT_LE(particles->GetOutlierResidue(), 0.002);
-  EXPECT_LT(after->GetAccuracyP95(), 0.5 * before->GetAccuracyP95());
+  EXPECT_LT(after->GetAccuracyP95(), 0.85 * before->GetAccuracyP95());
   EXPECT_LT(after->GetAccuracyMean(), 0.5 * before->GetAccuracyMean());
 }
