@@ -100,7 +100,9 @@ vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
 // (raw 90.7 %), hole fill 99.9 %, NN CV 0.157 (raw 1.15); without the repulsion the hole fill is
 // 3.5 %. On the demo's scan (seed 1): residue 0.027 %, hole fill 99.9 %, completeness 99.98 %.
 // Before the dead particles near the front were woken (and merged particles were copied): seed
-// 3 residue 0.036 %, hole fill 89.0 %; seed 1 residue 0.228 %, hole fill 93.8 %.
+// 3 residue 0.036 %, hole fill 89.0 %; seed 1 residue 0.228 %, hole fill 93.8 %. With the
+// quadric fit of the particle normals (seed 3): accuracy mean 0.033 %, residue 0 %, completeness
+// 100 %, hole fill 100 %, NN CV 0.152, no point in the gap between the legs.
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -164,7 +166,11 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // WakeFactor 0 residue 5.8 %, completeness 89.6 %, hole fill 50.3 % (raw: residue 1.8 %,
 // completeness 88 %). The thresholds below are the measured level with a margin, a regression
 // guard, not the targets (residue <= 0.1 %, completeness >= 97 %, hole fill >= 80 %). The run
-// must also finish: before the copies fix it stopped in pass 5 on a zero normal.
+// must also finish: before the copies fix it stopped in pass 5 on a zero normal. With the quadric
+// fit of the particle normals (the PCA normals lean inward at the fronts, so the fitted spheres
+// come out too flat and the fronts leave the tube): residue 6.24 %, accuracy mean 0.262 %,
+// completeness(1 %) 97.9 %, hole fill 89.0 %, NN CV 0.171, so completeness and hole fill now
+// reach their targets, the residue does not; the thresholds are that level with a margin.
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -183,11 +189,11 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   std::cout << "passes " << consolidation->GetNumberOfIterationsRun() << ", h "
             << consolidation->GetComputedSupportRadius() << "\n";
   EXPECT_LT(q->GetAccuracyMedian(), 0.0015);
-  EXPECT_LT(q->GetAccuracyMean(), 0.013);
-  EXPECT_LT(q->GetOutlierResidue(), 0.26);
-  EXPECT_GE(q->GetCompleteness(1), 0.90);
-  EXPECT_GE(q->GetHoleFill(), 0.53);
-  EXPECT_LE(q->GetUniformityCV(), 0.21);
+  EXPECT_LT(q->GetAccuracyMean(), 0.004);
+  EXPECT_LT(q->GetOutlierResidue(), 0.09);
+  EXPECT_GE(q->GetCompleteness(1), 0.96);
+  EXPECT_GE(q->GetHoleFill(), 0.85);
+  EXPECT_LE(q->GetUniformityCV(), 0.19);
 }
 
 // A later pass adds the points merged in the pass before as particles, and many of them are
