@@ -131,7 +131,8 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
   --reference MESH   also print the quality figures of the result against the true surface
   --mode M           consolidated (default: the final particles refined to --spacing, with
                      normals) or augmented (the input inliers untouched plus inserted points)
-  --spacing S        spacing of the consolidated output (default: the input's mean NN distance)
+  --spacing S        spacing of the consolidated output (default: where the particles' surface
+                     holds as many points as the cleaned input; 1-3x as many come out)
   --fraction F       initial particles as a fraction of the input (default: 5 %, 20 % if small)
   --mu M             repulsion weight in [0, 0.5) (default 0.45)
   --radius H         support radius in world units (default: 2 x the mean particle spacing)
