@@ -38,8 +38,10 @@ struct Scan
   vtkSmartPointer<vtkPolyData> Points;
 };
 
-// A two-view scan of a built-in shape: depth noise 0.2 % of the diagonal, uniform outliers.
-Scan MakeScan(const char* shape, vtkIdType points, double outliers)
+// A scan of a built-in shape: depth noise 0.2 % of the diagonal, uniform (box) outliers and
+// near-surface outliers as fractions of the surface points; two views unless told.
+Scan MakeScan(
+  const char* shape, vtkIdType points, double outliers, double nearOutliers = 0.0, int views = 2)
 {
   vtkNew<vtkSampleShapeSource> source;
   EXPECT_TRUE(source->SetShapeByName(shape));
@@ -49,6 +51,8 @@ Scan MakeScan(const char* shape, vtkIdType points, double outliers)
   scanner->SetTargetNumberOfPoints(points);
   scanner->SetDepthNoise(0.002);
   scanner->SetOutlierFraction(outliers);
+  scanner->SetNearOutlierFraction(nearOutliers);
+  scanner->SetNumberOfViews(views);
   scanner->SetRandomSeed(3);
   scanner->Update();
   Scan scan;
@@ -194,6 +198,31 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   EXPECT_GE(q->GetCompleteness(1), 0.96);
   EXPECT_GE(q->GetHoleFill(), 0.85);
   EXPECT_LE(q->GetUniformityCV(), 0.19);
+}
+
+// The paper's Fig. 10 mode: four views, 20 % near-surface outliers (within a band around the
+// surface, so no distance threshold on the raw points removes them), 200k surface points.
+// Measured (seed 3, 2 passes): accuracy mean 0.024 % of the diagonal, residue 0.046 %,
+// completeness(1 %) 99.99 %, hole fill 99.6 % (3 % of the surface missed), NN CV 0.159; the
+// issue's targets are asserted.
+TEST(IterativeConsolidation, FourViewScanWithNearOutliersIsCleaned)
+{
+  const Scan scan = MakeScan("twolegs", 200000, 0.0, 0.2, 4);
+  const auto raw = Evaluate(scan.Points, scan);
+  Print("raw      ", raw);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  ErrorCounter errors(consolidation);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  const auto q = Evaluate(consolidation->GetOutput(), scan);
+  Print("fig. 10  ", q);
+  EXPECT_GT(raw->GetOutlierResidue(), 0.05) << "the scan must have outliers to remove";
+  EXPECT_LE(q->GetOutlierResidue(), 0.001);
+  EXPECT_LE(q->GetAccuracyMean(), 0.001);
+  EXPECT_LE(q->GetUniformityCV(), 0.2);
+  EXPECT_GE(q->GetCompleteness(1), 0.97);
+  EXPECT_GE(q->GetHoleFill(), 0.8);
 }
 
 // A later pass adds the points merged in the pass before as particles, and many of them are
