@@ -50,7 +50,9 @@ if (PCC_USE_PARAVIEW)
     set_tests_properties(TestParaViewGUI PROPERTIES
       ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
       FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
-      TIMEOUT 400)
+      TIMEOUT 400
+      # xvfb-run -a picks the first free display; two starting at once can pick the same one.
+      RESOURCE_LOCK xvfb)
     # The pvpython example (its picture needs a display too).
     if (PCC_WRAP_PYTHON)
       add_test(NAME TestExamplePython
@@ -60,7 +62,8 @@ if (PCC_USE_PARAVIEW)
       set_tests_properties(TestExamplePython PROPERTIES
         ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"
         FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
-        TIMEOUT 400)
+        TIMEOUT 400
+        RESOURCE_LOCK xvfb)
     endif ()
   else ()
     message(STATUS "TestParaViewGUI and TestExamplePython skipped: paraview or xvfb-run not found")
