@@ -200,7 +200,9 @@ def passes():
     say("--- passes (the paper's Fig. 2): without and with the repulsion, pass by pass")
     raw = [(legs_scan, ("IsOutlier", [GREY, RED, RED]))]
     row = [panel(raw, "raw scan", SIDE, TALL, ZOOM, legs)]
-    for repulsion, count in ((0, 10), (1, 1), (1, 2)):
+    # The last panel is the default run (Maximum Number Of Iterations 10), which stops by itself
+    # when a pass merges almost nothing: the same result as "before-after".
+    for repulsion, count in ((0, 10), (1, 1), (1, 10)):
         result = IterativeConsolidation(Input=legs_scan, EnableRepulsion=repulsion,
                                         MaximumNumberOfIterations=count)
         timed(result)
@@ -227,13 +229,18 @@ def outliers():
                               TargetNumberOfPoints=30000, DepthNoise=0.001,
                               NearOutlierFraction=percent / 100.0, NearOutlierRange=0.02,
                               RandomSeed=2)
-        # Repulsion off: the figures then measure the outlier removal alone (the underside of the
-        # torus, which these views never see, would otherwise be extrapolated, see "passes").
+        # Repulsion off: the figures then measure the outlier handling alone. The underside of the
+        # torus, which these views never see, is a band several support radii wide: with the
+        # repulsion on the fronts run 8-10 passes and 27-37 % of the output ends beyond 1 % of D
+        # (measured with the quadric-fit normals and the wake; "Wide holes" in the guide).
         result = IterativeConsolidation(Input=scan, EnableRepulsion=0)
         timed(result)
         values = computed(result)
-        say("%d %% near outliers: %d input points removed as outliers" % (
-            percent, values["NumberOfOutlierPoints"]))
+        field = servermanager.Fetch(result).GetFieldData()
+        removed = int(field.GetArray("PassOutliersRemoved").GetValue(0))
+        kept = int(field.GetArray("PassParticles").GetValue(0))
+        say("%d %% near outliers: %d of %d first-pass particles and %d input points removed "
+            "as outliers" % (percent, removed, removed + kept, values["NumberOfOutlierPoints"]))
         describe("raw, %d %% near outliers" % percent, scan, torus, scan)
         describe("consolidated, %d %%" % percent, result, torus, scan)
         top.append(panel([(scan, ("IsOutlier", [GREY, RED, RED]))],
