@@ -4,8 +4,10 @@
       <Documentation short_help="Remove outliers by a mean-shift test (Liu, Chan and Wang 2012, IV-B).">
         Moves every point Number Of Shifts times to the mean of its Number Of Neighbors nearest
         neighbours; a point is an outlier when its shift, relative to its neighbours' shifts, exceeds
-        Threshold Factor times their median, or when its mean neighbour distance exceeds Threshold
-        Factor times the median over all points (a far cluster of stray points). Inliers go to the
+        Threshold Factor times their median, when it stands more than Threshold Factor robust
+        standard deviations off its neighbours' least-squares plane (a stray point hovering above
+        the surface), or when its mean neighbour distance exceeds Threshold Factor times the median
+        over all points (a far cluster of stray points). Inliers go to the
         first output, outliers to the second when Generate Outliers is on; both keep the input's point
         data and carry vertex cells. The paper's defaults (3 shifts, 20 neighbours, factor 3).
         Deterministic for any number of threads.
