@@ -222,6 +222,68 @@ vtkSmartPointer<vtkPolyData> NextParticles(
   return next;
 }
 
+// Whether each point of `set` lies within `reach` of a point of `scanned`'s data set.
+std::vector<unsigned char> WithinReach(
+  vtkPolyData* set, vtkStaticPointLocator* scanned, double reach)
+{
+  std::vector<unsigned char> inside(static_cast<std::size_t>(set->GetNumberOfPoints()), 0);
+  vtkSMPTools::For(0, set->GetNumberOfPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      double x[3];
+      double d2 = 0.0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        set->GetPoint(i, x);
+        inside[i] = scanned->FindClosestPointWithinRadius(reach, x, d2) >= 0;
+      }
+    });
+  return inside;
+}
+
+// The points of `set` (with their point data) within `reach` of a scanned point.
+vtkSmartPointer<vtkPolyData> KeepWithinReach(
+  vtkPolyData* set, vtkStaticPointLocator* scanned, double reach)
+{
+  const std::vector<unsigned char> inside = WithinReach(set, scanned, reach);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType i = 0; i < set->GetNumberOfPoints(); ++i)
+  {
+    if (inside[i])
+    {
+      ids->InsertNextId(i);
+    }
+  }
+  auto kept = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> xyz;
+  xyz->SetDataTypeToDouble();
+  xyz->SetNumberOfPoints(ids->GetNumberOfIds());
+  set->GetPoints()->GetPoints(ids, xyz);
+  kept->SetPoints(xyz);
+  kept->GetPointData()->CopyAllocate(set->GetPointData(), ids->GetNumberOfIds());
+  kept->GetPointData()->CopyData(set->GetPointData(), ids);
+  return kept;
+}
+
+// `moved` (the repulsion's output, in the order of `before`) with every particle carried beyond
+// `reach` of a scanned point put back where it was in `before`.
+void HoldWithinReach(
+  vtkPolyData* moved, vtkPolyData* before, vtkStaticPointLocator* scanned, double reach)
+{
+  const std::vector<unsigned char> inside = WithinReach(moved, scanned, reach);
+  vtkNew<vtkPoints> xyz;
+  xyz->SetDataTypeToDouble();
+  xyz->DeepCopy(moved->GetPoints());
+  for (vtkIdType i = 0; i < moved->GetNumberOfPoints(); ++i)
+  {
+    if (!inside[i])
+    {
+      xyz->SetPoint(i, before->GetPoint(i));
+    }
+  }
+  moved->SetPoints(xyz);
+}
+
 // Mean distance of the points of `set` (at least 2) to their nearest other point.
 double MeanSpacing(vtkPolyData* set)
 {
@@ -346,6 +408,10 @@ int vtkIterativeConsolidation::RequestData(
   double h = this->SupportRadius;
   double lavg = 0.0;
   vtkIdType inliers = n;
+  // The scanned points after the outlier removal (P after pass 0; `points` grows, this locator
+  // keeps its data set): the reach is measured from them.
+  vtkNew<vtkStaticPointLocator> scanned;
+  double reach = 0.0;
   const auto fail = [&](int pass, Stage stage, const std::string& message)
   {
     vtkErrorMacro("Pass " << pass << ", " << StageNames[stage] << ": " << message);
@@ -464,6 +530,9 @@ int vtkIterativeConsolidation::RequestData(
     if (pass == 0)
     {
       inliers = points->GetNumberOfPoints();
+      scanned->SetDataSet(points);
+      scanned->BuildLocator();
+      reach = this->ReachFactor * h;
     }
     if (this->CheckAbort())
     {
@@ -483,7 +552,15 @@ int vtkIterativeConsolidation::RequestData(
       {
         return fail(pass, REPULSION_STAGE, error);
       }
-      particles = Keep(repulsion->GetOutput());
+      auto moved = Keep(repulsion->GetOutput());
+      // The loop cannot tell a hole from a real (open) border, and extends both every pass:
+      // the reach bounds how far. A particle carried past it goes back rather than away, so the
+      // border keeps its particles and the fronts stop once the band within the reach is full.
+      if (reach > 0.0)
+      {
+        HoldWithinReach(moved, particles, scanned, reach);
+      }
+      particles = moved;
       lap(REPULSION_STAGE);
     }
 
@@ -501,11 +578,16 @@ int vtkIterativeConsolidation::RequestData(
     }
     lap(UPSAMPLING_STAGE);
 
-    // 6. Merge into P what lies in its gaps.
+    // 6. Merge into P what lies in its gaps, within the reach of the scanned points.
+    vtkSmartPointer<vtkPolyData> candidates = upsampling->GetOutput();
+    if (reach > 0.0)
+    {
+      candidates = KeepWithinReach(candidates, scanned, reach);
+    }
     vtkNew<vtkConsolidationSelection> merge;
     merge->SetModeToMergeNew();
     merge->SetInputData(0, points);
-    merge->SetInputData(1, upsampling->GetOutput());
+    merge->SetInputData(1, candidates);
     merge->SetIteration(pass);
     merge->SetMinimumMergeDistance(h / 3.0);
     if (!(error = runner.Run(merge, base + 0.95 * share, base + share)).empty())
@@ -549,8 +631,9 @@ int vtkIterativeConsolidation::RequestData(
       // than about 2h (the trefoil tube: error growing by ~1 % of the diagonal per pass).
       vtkWarningMacro("the holes' fronts still grew in pass "
         << passes << " (" << merged << " points merged): parts thinner than about 2 x h = " << 2 * h
-        << " may have been extrapolated off the surface; use a smaller SupportRadius or "
-           "ParticleFraction, fewer passes, or freeze the thin parts (FrozenArrayName)");
+        << " may have been extrapolated off the surface; use a smaller SupportRadius, "
+           "ReachFactor or ParticleFraction, fewer passes, or freeze the thin parts "
+           "(FrozenArrayName)");
     }
   }
 
@@ -629,6 +712,7 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EnableOutlierRemoval: " << (this->EnableOutlierRemoval ? "On" : "Off") << "\n";
   os << indent << "EnableRepulsion: " << (this->EnableRepulsion ? "On" : "Off") << "\n";
   os << indent << "WakeFactor: " << this->WakeFactor << "\n";
+  os << indent << "ReachFactor: " << this->ReachFactor << "\n";
   os << indent << "TargetSpacing: " << this->TargetSpacing << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "StopFraction: " << this->StopFraction << "\n";

@@ -17,9 +17,11 @@
  * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST, with the quadric fit,
  *    which stays right at the open edge of the scanned patch);
  * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion),
- *    which extrapolates the surface into the regions the scanner missed;
+ *    which extrapolates the surface into the regions the scanner missed, no farther than
+ *    ReachFactor x h from a scanned point (a particle carried farther stays where it was);
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
- * 6. merge: every up-sampled point with no point of P within L_pnt/2 joins P
+ * 6. merge: every up-sampled point within ReachFactor x h of a scanned point and with no point of
+ *    P within L_pnt/2 joins P
  *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
  * It stops when a pass merges nothing or fewer than StopFraction x |particles| points, or after
  * MaximumNumberOfIterations passes; it warns when the last pass still merged that many (a front
@@ -151,6 +153,20 @@ public:
 
   ///@{
   /**
+   * Reach of the extrapolation: a particle the repulsion carries, or a point the loop merges,
+   * must lie within ReachFactor x h of a scanned point (an input inlier); a particle carried
+   * farther stays where it was before that pass's repulsion. It bounds the growth of an open
+   * border (a scanned sheet's edge is not a hole: without it the repulsion extends it every pass)
+   * to about ReachFactor x h, and so the widest hole the loop can fill to about 2 x ReachFactor
+   * x h (docs/ALGORITHM.md, "The loop", for the measurements behind the default). 0: no bound.
+   * Default 1.5, range [0, 100].
+   */
+  vtkSetClampMacro(ReachFactor, double, 0.0, 100.0);
+  vtkGetMacro(ReachFactor, double);
+  ///@}
+
+  ///@{
+  /**
    * Spacing of the consolidated output (world units); 0 = automatic: the particles' mean
    * nearest-neighbour spacing x sqrt(particles / cleaned input points), the spacing at which the
    * particles' surface holds as many points as the cleaned input (the refinement goes in steps of
@@ -221,6 +237,7 @@ protected:
   vtkTypeBool EnableOutlierRemoval = true;
   vtkTypeBool EnableRepulsion = true;
   double WakeFactor = 2.0;
+  double ReachFactor = 1.5;
   double TargetSpacing = 0.0;
   int MaximumNumberOfIterations = 10;
   double StopFraction = 0.005;

@@ -167,6 +167,18 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="ReachFactor" command="SetReachFactor" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          How far the hole filling may reach, as a multiple of the support radius: a particle the
+          repulsion carries, or a point merged, stays within this distance of a scanned point. It
+          bounds how far an open border (a scanned sheet's edge, which the method cannot tell from
+          a hole) grows outwards, and so fills holes up to about twice this distance wide. Raise
+          it for wider holes on a closed surface; 0 sets no bound (an open border then grows every
+          pass).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="ComputedParticleFraction" command="GetComputedParticleFraction" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The particle fraction the last update used.</Documentation>
@@ -219,6 +231,7 @@
         <Property name="RepulsionIterations"/>
         <Property name="StopFraction"/>
         <Property name="WakeFactor"/>
+        <Property name="ReachFactor"/>
       </PropertyGroup>
 
       <OutputPort name="Consolidated" index="0"/>

@@ -142,6 +142,8 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
   --stop F           stop when a pass merges fewer than F x the particles (default 0.005)
   --wake F           later passes also move the particles within F x h of the points merged
                      in the pass before (default 2; 0: only the particles drawn from them)
+  --reach F          particles and merged points stay within F x h of a scanned point: bounds
+                     an open border's growth, fills holes up to about 2 F h wide (default 1.5)
   --frozen NAME      input array whose nonzero points never move (thin features)
   --no-outliers      skip the outlier removal
   --no-repulsion     skip the repulsion (no hole filling: the paper's Fig. 2 top row)
@@ -643,6 +645,7 @@ int RunCommand(const Arguments& args)
   consolidation->SetMaximumNumberOfIterations(static_cast<int>(args.Integer("passes", 10, 1, 100)));
   consolidation->SetStopFraction(args.Double("stop", 0.005, 0.0, 1.0));
   consolidation->SetWakeFactor(args.Double("wake", 2.0, 0.0, 10.0));
+  consolidation->SetReachFactor(args.Double("reach", consolidation->GetReachFactor(), 0.0, 100.0));
   if (args.Has("frozen"))
   {
     consolidation->SetFrozenArrayName(args.String("frozen", "").c_str());
@@ -846,8 +849,8 @@ int main(int argc, char** argv)
     { "run",
       { RunCommand,
         { "output", "reference", "mode", "spacing", "fraction", "mu", "radius", "wlop-iterations",
-          "repulsion-iterations", "passes", "stop", "wake", "frozen", "seed", "particles-out",
-          "samples" },
+          "repulsion-iterations", "passes", "stop", "wake", "reach", "frozen", "seed",
+          "particles-out", "samples" },
         { "no-outliers", "no-repulsion" }, RunUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };

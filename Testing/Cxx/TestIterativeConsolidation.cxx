@@ -1,9 +1,11 @@
 // vtkIterativeConsolidation: the whole method on a two-view scan of the two-legged shape (quality
 // against the true surface, and the hole fill with and without the repulsion), its bookkeeping,
-// determinism and bad input.
+// the reach on an open sheet, determinism and bad input.
 #include "TestHelpers.h"
 #include "vtkIterativeConsolidation.h"
 
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -21,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -175,6 +178,9 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // come out too flat and the fronts leave the tube): residue 6.24 %, accuracy mean 0.262 %,
 // completeness(1 %) 97.9 %, hole fill 89.0 %, NN CV 0.171, so completeness and hole fill now
 // reach their targets, the residue does not; the thresholds are that level with a margin.
+// With the reach (ReachFactor 1.5): the fronts stop by themselves after 7 passes (no warning),
+// residue 1.41 %, accuracy mean 0.116 %, completeness(1 %) 96.8 %, hole fill 83.7 %, NN CV 0.171:
+// the tube's stray sheets end within 1.5 h of the scan, at the price of some hole fill.
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -184,8 +190,8 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
   consolidation->Update();
   EXPECT_EQ(errors.Count, 0);
-  // The user is told: the fronts still grow in the last pass.
-  EXPECT_EQ(warnings.Count, 1);
+  // The reach stops the fronts before the last pass: no runaway warning.
+  EXPECT_EQ(warnings.Count, 0);
   vtkPolyData* out = consolidation->GetOutput();
   ASSERT_GT(out->GetNumberOfPoints(), scan.Points->GetNumberOfPoints() / 2);
   const auto q = Evaluate(out, scan);
@@ -193,10 +199,10 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   std::cout << "passes " << consolidation->GetNumberOfIterationsRun() << ", h "
             << consolidation->GetComputedSupportRadius() << "\n";
   EXPECT_LT(q->GetAccuracyMedian(), 0.0015);
-  EXPECT_LT(q->GetAccuracyMean(), 0.004);
-  EXPECT_LT(q->GetOutlierResidue(), 0.09);
+  EXPECT_LT(q->GetAccuracyMean(), 0.002);
+  EXPECT_LT(q->GetOutlierResidue(), 0.02);
   EXPECT_GE(q->GetCompleteness(1), 0.96);
-  EXPECT_GE(q->GetHoleFill(), 0.85);
+  EXPECT_GE(q->GetHoleFill(), 0.8);
   EXPECT_LE(q->GetUniformityCV(), 0.19);
 }
 
@@ -223,6 +229,90 @@ TEST(IterativeConsolidation, FourViewScanWithNearOutliersIsCleaned)
   EXPECT_LE(q->GetUniformityCV(), 0.2);
   EXPECT_GE(q->GetCompleteness(1), 0.97);
   EXPECT_GE(q->GetHoleFill(), 0.8);
+}
+
+// An open sheet (1 x 0.6 in the plane y = 0) scanned from one side: its border is a real border,
+// not a hole, but the repulsion cannot tell and extends it every pass. Without a reach the front
+// never stops (10 passes, the output reaches |x| = 0.87); with the default reach every output
+// point lies within ReachFactor x h of the scan, so no farther than that beyond the border (plus
+// the final refinement's margin, a fraction of h), and the front stops by itself.
+vtkSmartPointer<vtkPolyData> MakeSheet()
+{
+  const int nx = 100, nz = 60;
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j <= nz; ++j)
+  {
+    for (int i = 0; i <= nx; ++i)
+    {
+      points->InsertNextPoint(-0.5 + i / static_cast<double>(nx), 0.0, -0.3 + 0.6 * j / nz);
+    }
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (int j = 0; j < nz; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const vtkIdType a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
+      const vtkIdType first[3] = { a, b, d };
+      const vtkIdType second[3] = { a, d, c };
+      triangles->InsertNextCell(3, first);
+      triangles->InsertNextCell(3, second);
+    }
+  }
+  auto sheet = vtkSmartPointer<vtkPolyData>::New();
+  sheet->SetPoints(points);
+  sheet->SetPolys(triangles);
+  return sheet;
+}
+
+// The largest distance of a point of `set` beyond the sheet's border, in x or z.
+double BeyondBorder(vtkPolyData* set)
+{
+  double beyond = -std::numeric_limits<double>::infinity();
+  for (vtkIdType i = 0; i < set->GetNumberOfPoints(); ++i)
+  {
+    const double* x = set->GetPoint(i);
+    beyond = std::max({ beyond, std::abs(x[0]) - 0.5, std::abs(x[2]) - 0.3 });
+  }
+  return beyond;
+}
+
+TEST(IterativeConsolidation, OpenSheetGrowsNoFartherThanTheReach)
+{
+  vtkNew<vtkVirtualScanner> scanner;
+  scanner->SetInputData(MakeSheet());
+  scanner->SetNumberOfViews(1); // view 0 looks along +y: the sheet face on
+  scanner->SetTargetNumberOfPoints(30000);
+  scanner->SetDepthNoise(0.001);
+  scanner->SetRandomSeed(4);
+  scanner->Update();
+  ASSERT_GT(scanner->GetOutput()->GetNumberOfPoints(), 25000);
+
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scanner->GetOutput());
+  ErrorCounter errors(consolidation);
+  ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  EXPECT_EQ(warnings.Count, 0) << "the front stops: no runaway warning";
+  EXPECT_LT(
+    consolidation->GetNumberOfIterationsRun(), consolidation->GetMaximumNumberOfIterations());
+  const double h = consolidation->GetComputedSupportRadius();
+  const double reach = consolidation->GetReachFactor() * h;
+  ASSERT_GT(reach, 0.0) << "the default bounds the reach";
+  const double consolidated = BeyondBorder(consolidation->GetOutput());
+  const double particles = BeyondBorder(consolidation->GetOutput(1));
+  std::cout << "h " << h << ", reach " << reach << ", passes "
+            << consolidation->GetNumberOfIterationsRun() << ", beyond the border: consolidated "
+            << consolidated << ", particles " << particles << "\n";
+  EXPECT_LE(particles, reach + 0.05 * h);
+  EXPECT_LE(consolidated, reach + 0.25 * h);
+  EXPECT_GT(consolidated, 0.0) << "the border is extrapolated a little (it cannot tell a hole)";
+
+  // The same scan without the reach: the border runs away (the test above can fail).
+  consolidation->SetReachFactor(0.0);
+  consolidation->Update();
+  EXPECT_GT(BeyondBorder(consolidation->GetOutput()), 3 * reach);
 }
 
 // A later pass adds the points merged in the pass before as particles, and many of them are
