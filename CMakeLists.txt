@@ -80,7 +80,10 @@ else ()
     CMAKE_DESTINATION "${pcc_cmake_destination}")
   set(pcc_module_library_dir "${CMAKE_INSTALL_LIBDIR}")
   set(pcc_export PointCloudConsolidation)
-  set(pcc_config_dependency "find_dependency(VTK COMPONENTS ${pcc_vtk_component_words})")
+  # The VTK it was built against first (it may not be on the default search path, e.g. the one
+  # inside ParaView's SDK).
+  set(pcc_config_dependency
+    "find_dependency(VTK COMPONENTS ${pcc_vtk_component_words} HINTS \"${VTK_DIR}\")")
 endif ()
 
 # Python wrapping: `from pointcloudconsolidation import vtkIterativeConsolidation` in pvpython and
