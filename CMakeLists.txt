@@ -17,11 +17,13 @@ option(BUILD_TESTING "Build the tests" ON)
 option(BUILD_SHARED_LIBS "Shared libraries (ParaView loads the plugin as one)" ON)
 
 add_compile_options(-Wall -Wextra)
+set(pcc_sanitizer_flags "")
 if (PCC_ENABLE_SANITIZERS)
   # float-cast-overflow is not part of GCC's 'undefined' group; casts of out-of-range values matter here.
-  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+  set(pcc_sanitizer_flags "-fsanitize=address,undefined,float-cast-overflow")
+  add_compile_options(${pcc_sanitizer_flags} -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined,float-cast-overflow)
-  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  add_link_options(${pcc_sanitizer_flags})
 endif ()
 
 include(GNUInstallDirs)

@@ -14,6 +14,7 @@ if (BUILD_TESTING)
   add_test(NAME TestExampleCxxInstalled
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/TestConsolidateFileInstalled.py"
             "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Consolidate"
-            $<TARGET_FILE:consolidate> "${CMAKE_CURRENT_BINARY_DIR}/installed-example")
+            $<TARGET_FILE:consolidate> "${CMAKE_CURRENT_BINARY_DIR}/installed-example"
+            "${pcc_sanitizer_flags}")
   set_tests_properties(TestExampleCxxInstalled PROPERTIES TIMEOUT 900)
 endif ()

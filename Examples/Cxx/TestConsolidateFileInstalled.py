@@ -10,7 +10,9 @@
    and bad usage 2.
 
 Run by ctest as: python3 TestConsolidateFileInstalled.py <cmake> <build dir> <example source dir>
-                 <consolidate> <work dir>
+                 <consolidate> <work dir> [<extra example flags>]
+The extra flags (the sanitizer build's -fsanitize=...) go to the example's compile and link: an
+executable without the ASan runtime cannot load an instrumented library.
 """
 import json
 import os
@@ -19,6 +21,7 @@ import subprocess
 import sys
 
 cmake, build_dir, source, consolidate, work = sys.argv[1:6]
+flags = sys.argv[6] if len(sys.argv) > 6 else ""
 if os.path.exists(work):
     shutil.rmtree(work)
 prefix, example_build = os.path.join(work, "prefix"), os.path.join(work, "build")
@@ -42,7 +45,8 @@ config = [os.path.join(d, f) for d, _, files in os.walk(prefix) for f in files
 assert len(config) == 1, config
 # Only the prefix: a stale build tree or /usr/local must not be what the example finds.
 out = run(cmake, "-S", source, "-B", example_build, "-DCMAKE_BUILD_TYPE=Release",
-          "-DCMAKE_PREFIX_PATH=" + prefix, "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF")
+          "-DCMAKE_PREFIX_PATH=" + prefix, "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF",
+          "-DCMAKE_CXX_FLAGS=" + flags, "-DCMAKE_EXE_LINKER_FLAGS=" + flags)
 library_dir = out.split("library and plugin in ")[1].split()[0]
 assert os.path.isfile(os.path.join(library_dir, "libPointCloudConsolidation.so")), library_dir
 with open(os.path.join(example_build, "CMakeCache.txt")) as f:
