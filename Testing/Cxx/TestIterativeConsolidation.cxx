@@ -309,10 +309,13 @@ TEST(IterativeConsolidation, OpenSheetGrowsNoFartherThanTheReach)
   EXPECT_LE(consolidated, reach + 0.25 * h);
   EXPECT_GT(consolidated, 0.0) << "the border is extrapolated a little (it cannot tell a hole)";
 
-  // The same scan without the reach: the border runs away (the test above can fail).
+  // The same scan without the reach: the border runs away (the test above can fail), still
+  // growing in the last pass, and the user is warned.
   consolidation->SetReachFactor(0.0);
   consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
   EXPECT_GT(BeyondBorder(consolidation->GetOutput()), 3 * reach);
+  EXPECT_EQ(warnings.Count, 1) << "the runaway warning";
 }
 
 // A later pass adds the points merged in the pass before as particles, and many of them are
