@@ -38,34 +38,31 @@ if (PCC_USE_PARAVIEW AND PCC_WRAP_PYTHON)
 endif ()
 
 # The real paraview GUI under a virtual X server: the plugin autoloads from PV_PLUGIN_PATH, Iterative
-# Consolidation runs and the screenshot must show points (needs xvfb, xauth, libgl1-mesa-dri).
+# Consolidation runs and the screenshot must show points (needs xvfb and libgl1-mesa-dri; each test starts its own Xvfb).
 if (PCC_USE_PARAVIEW)
   find_program(PARAVIEW_EXECUTABLE paraview)
-  find_program(XVFB_RUN_EXECUTABLE xvfb-run)
-  if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
+  find_program(XVFB_EXECUTABLE Xvfb)
+  if (PARAVIEW_EXECUTABLE AND XVFB_EXECUTABLE)
     add_test(NAME TestParaViewGUI
       COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestParaViewGUI.py"
-              "${PARAVIEW_EXECUTABLE}" "${XVFB_RUN_EXECUTABLE}"
+              "${PARAVIEW_EXECUTABLE}" "${XVFB_EXECUTABLE}"
               $<TARGET_FILE_DIR:PointCloudConsolidationPlugin> "${CMAKE_CURRENT_BINARY_DIR}/gui")
     set_tests_properties(TestParaViewGUI PROPERTIES
       ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
       FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
-      TIMEOUT 400
-      # xvfb-run -a picks the first free display; two starting at once can pick the same one.
-      RESOURCE_LOCK xvfb)
+      TIMEOUT 400)
     # The pvpython example (its picture needs a display too).
     if (PCC_WRAP_PYTHON)
       add_test(NAME TestExamplePython
         COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestExamplePython.py"
-                "${PROJECT_SOURCE_DIR}/Examples/Python/consolidate_file.py" "${XVFB_RUN_EXECUTABLE}"
+                "${PROJECT_SOURCE_DIR}/Examples/Python/consolidate_file.py" "${XVFB_EXECUTABLE}"
                 $<TARGET_FILE:PointCloudConsolidationPlugin> "${CMAKE_CURRENT_BINARY_DIR}/example-python")
       set_tests_properties(TestExamplePython PROPERTIES
         ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"
         FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
-        TIMEOUT 400
-        RESOURCE_LOCK xvfb)
+        TIMEOUT 400)
     endif ()
   else ()
-    message(STATUS "TestParaViewGUI and TestExamplePython skipped: paraview or xvfb-run not found")
+    message(STATUS "TestParaViewGUI and TestExamplePython skipped: paraview or Xvfb not found")
   endif ()
 endif ()

@@ -7,7 +7,7 @@ consolidated points as Point Gaussian spheres with the particles' normals as arr
 In the GUI: load the plugin (Tools > Manage Plugins > Load New, or PV_PLUGIN_PATH), then
 View > Python Shell > Run Script and pick this file; or start `paraview --script=demo.py`.
 In pvpython or pvbatch: `pvbatch demo.py [--plugin PATH] [--screenshot demo.png]` (pictures need a
-display: `xvfb-run -a pvbatch ...` without one). Set VTK_SMP_BACKEND_IN_USE=STDThread before
+display: `xvfb-run -a -s -noreset pvbatch ...` without one). Set VTK_SMP_BACKEND_IN_USE=STDThread before
 starting ParaView to use every core (about 20 s on two cores).
 """
 import sys

@@ -5,7 +5,7 @@
 The input is any file the plugin's reader takes (.xyz .txt .pts .csv .pcd .ply .vtp .off .obj).
 The plugin is found by PV_PLUGIN_PATH (autoload) or by --plugin, the path of
 PointCloudConsolidationPlugin.so. The picture needs a display: without one, run it under
-`xvfb-run -a pvpython ...` (Debian's ParaView renders through X). The core is five lines:
+`xvfb-run -a -s -noreset pvpython ...` (Debian's ParaView renders through X). The core is five lines:
 
     from paraview.simple import *
     LoadPlugin("PointCloudConsolidationPlugin.so", remote=False, ns=globals())

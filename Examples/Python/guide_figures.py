@@ -1,6 +1,6 @@
 """Render every picture of docs/user-guide.md with the plugin's proxies (rerun after changes).
 
-    xvfb-run -a pvbatch Examples/Python/guide_figures.py [--plugin PATH] [--out docs/images]
+    xvfb-run -a -s -noreset pvbatch Examples/Python/guide_figures.py [--plugin PATH] [--out docs/images]
                                                         [--only NAME ...]
 
 Each figure is a grid of small panels, one render view each, joined into one PNG

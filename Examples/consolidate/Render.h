@@ -1,5 +1,6 @@
 // Off-screen PNG rendering of point clouds for the demo and the README picture. Needs an X
-// display (under `xvfb-run -a` on a headless machine): ParaView's VTK is built without OSMesa/EGL.
+// display (under `xvfb-run -a -s -noreset` on a headless machine): ParaView's VTK is built
+// without OSMesa/EGL.
 #ifndef pcc_Render_h
 #define pcc_Render_h
 

@@ -808,7 +808,7 @@ int Demo(const Arguments& args)
   }
   else
   {
-    std::cout << " (no display: PNG skipped; run under xvfb-run -a for one)";
+    std::cout << " (no display: PNG skipped; run under xvfb-run -a -s -noreset for one)";
   }
   std::cout << "\n";
   return 0;

@@ -1,6 +1,6 @@
 """The pvpython example Examples/Python/consolidate_file.py on a small scan written as XYZ.
 
-Run by ctest as: pvpython TestExamplePython.py <example> <xvfb-run> <plugin.so> <output dir>
+Run by ctest as: pvpython TestExamplePython.py <example> <Xvfb> <plugin.so> <output dir>
 (the wrapped package on PYTHONPATH, to write the scan and read the result back).
 """
 import os
@@ -9,9 +9,10 @@ import sys
 
 from pointcloudconsolidation import (vtkPointCloudReader, vtkPointCloudWriter,
                                      vtkSampleShapeSource, vtkVirtualScanner)
+from virtual_display import virtual_display
 from vtkmodules.vtkIOImage import vtkPNGReader
 
-example, xvfb_run, plugin, output = sys.argv[1:5]
+example, xvfb, plugin, output = sys.argv[1:5]
 os.makedirs(output, exist_ok=True)
 scan_file, result_file, picture = (os.path.join(output, name)
                                    for name in ("scan.xyz", "consolidated.ply", "consolidated.png"))
@@ -30,8 +31,10 @@ writer.SetFileName(scan_file)
 assert writer.Write() == 1
 
 pvpython = sys.executable if "pvpython" in os.path.basename(sys.executable) else "pvpython"
-run = subprocess.run([xvfb_run, "-a", pvpython, example, scan_file, result_file, picture,
-                      "--plugin", plugin], timeout=300, capture_output=True, text=True)
+with virtual_display(xvfb) as display:
+    run = subprocess.run([pvpython, example, scan_file, result_file, picture, "--plugin", plugin],
+                         env=dict(os.environ, DISPLAY=display), timeout=300, capture_output=True,
+                         text=True)
 print(run.stdout, run.stderr[-2000:])
 assert run.returncode == 0, run.returncode
 assert " out; " in run.stdout and "passes" in run.stdout, run.stdout

@@ -1,4 +1,4 @@
-"""The real paraview GUI under xvfb-run, with the plugin loaded through PV_PLUGIN_PATH:
+"""The real paraview GUI under a private Xvfb, with the plugin loaded through PV_PLUGIN_PATH:
 
 1. the menus: ApplyFromMenus.xml (QtTesting events) picks Sample Shape, Virtual Scanner and
    Iterative Consolidation from the Sources and Filters menus and presses Apply for each;
@@ -7,15 +7,16 @@
    GUI's render view and saves a screenshot, which must have point pixels: between 2 % and 60 %
    of it lit on the black background (a blank image, or one filled by an error dialog, fails).
 
-Run by ctest as: pvpython TestParaViewGUI.py <paraview> <xvfb-run> <plugin dir> <output dir>
+Run by ctest as: pvpython TestParaViewGUI.py <paraview> <Xvfb> <plugin dir> <output dir>
 """
 import os
 import subprocess
 import sys
 
+from virtual_display import virtual_display
 from vtkmodules.vtkIOImage import vtkPNGReader
 
-paraview, xvfb_run, plugin_dir, output = sys.argv[1:5]
+paraview, xvfb, plugin_dir, output = sys.argv[1:5]
 os.makedirs(output, exist_ok=True)
 for name in ("status.txt", "consolidated.png"):
     if os.path.exists(os.path.join(output, name)):
@@ -26,8 +27,9 @@ env = dict(os.environ, PV_PLUGIN_PATH=plugin_dir, PCC_GUI_OUTPUT=output)
 
 def gui(*arguments):
     # --dr: no user settings, so a developer's own ParaView configuration cannot change the result.
-    run = subprocess.run([xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr"]
-                         + list(arguments), env=env, timeout=300, capture_output=True, text=True)
+    with virtual_display(xvfb) as display:
+        run = subprocess.run([paraview, "--dr"] + list(arguments), env=dict(env, DISPLAY=display),
+                             timeout=300, capture_output=True, text=True)
     print(run.stdout[-2000:], run.stderr[-2000:])
     return run.returncode
 
