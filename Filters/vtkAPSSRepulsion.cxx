@@ -171,6 +171,8 @@ int vtkAPSSRepulsion::RequestData(
   settings.AngleMode = this->AngleMode == ARC_LENGTH ? pcc::RepulsionAngleMode::ArcLength
                                                      : pcc::RepulsionAngleMode::AsPrinted;
   settings.NumberOfProjections = this->NumberOfProjections;
+  settings.Surface = this->SurfaceFit == QUADRIC_FIT ? pcc::RepulsionSurface::Quadric
+                                                     : pcc::RepulsionSurface::Sphere;
 
   // --- The iterations: Jacobi, every move from the previous positions and normals. Every
   // neighbour sum walks the buckets of the points sorted by a locator's buckets
@@ -387,6 +389,8 @@ void vtkAPSSRepulsion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "NumberOfProjections: " << this->NumberOfProjections << "\n";
   os << indent << "AngleMode: " << (this->AngleMode == ARC_LENGTH ? "ArcLength" : "AsPrinted")
+     << "\n";
+  os << indent << "SurfaceFit: " << (this->SurfaceFit == QUADRIC_FIT ? "Quadric" : "Sphere")
      << "\n";
   os << indent << "ComputedSupportRadius: " << this->ComputedSupportRadius << "\n";
   os << indent << "ComputedAverageSpacing: " << this->ComputedAverageSpacing << "\n";

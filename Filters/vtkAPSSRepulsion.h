@@ -8,9 +8,12 @@
  * turns by that much about the centre of the algebraic sphere fitted at it (Guennebaud & Gross
  * 2007, weights (1 - r^2/h^2)^4), by the angle of the paper's eq. (5), bounded through Lavg and
  * by pi/4; then it is refitted and projected onto the APSS NumberOfProjections times. Where the fit
- * is a plane it moves along the tangent in the plane. Particles on the border of a hole have
- * neighbours on one side only, so the repulsion carries them into the hole along the extrapolated
- * surface; interior particles are pushed about equally from all sides and barely move.
+ * is a plane it moves along the tangent in the plane. With SurfaceFit QUADRIC_FIT the sphere is
+ * replaced, wherever the surface has two clearly different curvatures, by a height quadric fitted
+ * to the particles' positions and normals (Kernels/APSS.h, APSSQuadricFit), which keeps both
+ * curvatures of a thin tube. Particles on the border of a hole
+ * have neighbours on one side only, so the repulsion carries them into the hole along the
+ * extrapolated surface; interior particles are pushed about equally from all sides and barely move.
  *
  * Input: particles (any vtkPointSet) with unit normals, consistently oriented: the active point
  * normals or else an array named "Normals" (3 components), and optionally "Alive" (nonzero = may
@@ -139,6 +142,28 @@ public:
   void SetAngleModeToAsPrinted() { this->SetAngleMode(AS_PRINTED); }
   ///@}
 
+  /// The surfaces a particle can move along.
+  enum SurfaceFits
+  {
+    SPHERE_FIT = 0, ///< the paper's APSS: the algebraic sphere of the particles near it
+    QUADRIC_FIT = 1 ///< the height quadric of the oriented particles near it where that has two
+                    ///< different curvatures, the sphere elsewhere
+  };
+
+  ///@{
+  /**
+   * The surface a particle moves along and is projected onto: SPHERE_FIT (0, the default, the
+   * paper's APSS) or QUADRIC_FIT (1). A sphere has one curvature: on a tube whose radius is close
+   * to h it takes about the mean of the tube's two, and a hole extrapolated along it leaves the
+   * tube by up to 1 % of the diagonal per call (Kernels/APSS.h, APSSQuadricFit). The quadric keeps
+   * both; vtkIterativeConsolidation uses it.
+   */
+  vtkSetClampMacro(SurfaceFit, int, SPHERE_FIT, QUADRIC_FIT);
+  vtkGetMacro(SurfaceFit, int);
+  void SetSurfaceFitToSphere() { this->SetSurfaceFit(SPHERE_FIT); }
+  void SetSurfaceFitToQuadric() { this->SetSurfaceFit(QUADRIC_FIT); }
+  ///@}
+
   ///@{
   /**
    * Results of the last update: the support radius h and the average spacing Lavg used
@@ -169,6 +194,7 @@ protected:
   int NumberOfIterations = 40;
   int NumberOfProjections = 3;
   int AngleMode = AS_PRINTED;
+  int SurfaceFit = SPHERE_FIT;
 
   double ComputedSupportRadius = 0.0;
   double ComputedAverageSpacing = 0.0;

@@ -548,6 +548,8 @@ int vtkIterativeConsolidation::RequestData(
       repulsion->SetSupportRadius(h);
       repulsion->SetAverageSpacing(lavg);
       repulsion->SetNumberOfIterations(this->RepulsionIterations);
+      // The quadric keeps both curvatures of a tube whose radius is near h (docs/ALGORITHM.md).
+      repulsion->SetSurfaceFitToQuadric();
       if (!(error = runner.Run(repulsion, base + 0.55 * share, base + 0.85 * share)).empty())
       {
         return fail(pass, REPULSION_STAGE, error);

@@ -38,6 +38,19 @@
           oscillate).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SurfaceFit" command="SetSurfaceFit" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Sphere"/>
+          <Entry value="1" text="Quadric"/>
+        </EnumerationDomain>
+        <Documentation>
+          The surface the particles move along: Sphere (the paper's algebraic sphere) or Quadric (a
+          height quadric fitted to the particles' positions and normals, where it has two clearly
+          different curvatures; the sphere elsewhere). A sphere has one curvature:
+          on a tube whose radius is close to the support radius it takes about the mean of the two,
+          and a hole filled along it leaves the tube. Iterative Consolidation uses Quadric.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RepulsionMu" command="SetRepulsionMu" number_of_elements="1" default_values="0.45" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.49"/>
         <Documentation>Weight mu of the repulsion term, in [0, 0.5); the paper's 0.45.</Documentation>

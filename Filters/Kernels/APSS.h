@@ -41,6 +41,7 @@
 #ifndef pcc_APSS_h
 #define pcc_APSS_h
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
@@ -446,6 +447,176 @@ bool APSSProject(const double x[3], const double* normals, CandidatesAt&& candid
   {
     result[c] = y[c];
   }
+  return true;
+}
+
+/// Fewest weighted points of APSSQuadricFit(). Each point gives three equations (its height and
+/// the two slopes of its normal), so four already over-determine the six coefficients. The
+/// repulsion's fronts advance on the particles with the fewest neighbours (those ahead of the
+/// front), so this trades hole fill for accuracy: on the 200k trefoil scan (seed 3, 2 % outliers)
+/// 4 / 6 / 8 points give hole fill 85.8 / 73.7 / 69.6 % and outlier residue 0.49 / 0.14 / 0 %;
+/// the two-legged shape keeps 100 % fill only with 4 (99.2 % with 6).
+constexpr int APSSQuadricMinimumPoints = 4;
+
+/// A point's normal constrains the quadric's slopes only where it is within 60 degrees of the
+/// frame's axis (the mean normal): beyond that the height field's slope -m.a / m.n blows up.
+constexpr double APSSQuadricSlopeCosine = 0.5;
+
+/// Smallest LDLT pivot of the quadric's normal equations, relative to the largest, at or below
+/// which APSSQuadricFit() gives up (the points do not pin a quadric down: they lie on a line or
+/// a conic of the frame's plane). Coordinates are scaled by h, so spread points are far above.
+constexpr double APSSQuadricPivotRatio = 1e-9;
+
+/// The result of APSSQuadricFit: the point of the fitted height quadric above or below the query
+/// and the quadric's unit normal there, oriented as the input normals.
+struct APSSQuadricFitResult
+{
+  bool Valid = false;
+  int NumberOfPoints = 0; ///< points with positive weight
+  double Foot[3] = { 0.0, 0.0, 0.0 };
+  double Normal[3] = { 0.0, 0.0, 0.0 };
+  /// Eigenvalues of the height's Hessian at q (world units, 1 / length; the principal curvatures
+  /// where the slope is small), smaller first.
+  double Curvatures[2] = { 0.0, 0.0 };
+
+  /// Whether the two curvatures differ by more than `ratio` of the larger and the larger bends
+  /// the surface by more than `bend` over the support radius h (|k| h): where a sphere, with one
+  /// curvature, does not describe the surface.
+  bool IsAnisotropic(double h, double ratio, double bend) const
+  {
+    const double larger = std::max(std::abs(this->Curvatures[0]), std::abs(this->Curvatures[1]));
+    return this->Valid && larger * h > bend &&
+      std::abs(this->Curvatures[1] - this->Curvatures[0]) > ratio * larger;
+  }
+};
+
+/**
+ * The anisotropic alternative to APSSFit: the height quadric z = c0 + c1 u + c2 v + c3 u^2 +
+ * c4 u v + c5 v^2 in the frame (a, b, n) centred at q, n the weighted mean of the points' unit
+ * normals, fitted by weighted least squares (APSSWeight, support h) to the oriented points near
+ * q: to each point's height and, like the APSS sphere, to its normal (the slopes dz/du = -m.a /
+ * m.n and dz/dv = -m.b / m.n of its normal m, in units of h). Foot = q + c0 n, Normal =
+ * normalize(n - c1 a - c2 b). Candidates as for APSSFit.
+ *
+ * Why: a sphere has one curvature. Where the surface's two principal curvatures differ (a tube
+ * of radius r, where the support h is close to r), the fitted sphere takes roughly their mean,
+ * and a surface extrapolated along it by h leaves the tube by about (1/r - 1/R) h^2 / 2 (on the
+ * 200k trefoil scan, h = 0.8 r: 1 % of D per pass). The quadric keeps both curvatures. The price
+ * is variance (six coefficients from the same 40 or so points instead of four) and it needs
+ * more points: Valid is false for fewer than APSSQuadricMinimumPoints weighted points, normals
+ * that cancel, or points that do not determine a quadric (APSSQuadricPivotRatio).
+ */
+template<typename Candidates>
+APSSQuadricFitResult APSSQuadricFit(
+  const double q[3], const Candidates& candidates, const double* normals, double h)
+{
+  APSSQuadricFitResult fit;
+  const double h2 = h * h;
+  const double inverseH2 = 1.0 / h2;
+  Eigen::Vector3d nbar = Eigen::Vector3d::Zero();
+  candidates(
+    [&](std::int64_t k, const double* p)
+    {
+      const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
+      const double w =
+        detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
+      if (w > 0.0)
+      {
+        ++fit.NumberOfPoints;
+        nbar += w * Eigen::Vector3d(normals[3 * k], normals[3 * k + 1], normals[3 * k + 2]);
+      }
+    });
+  const double norm = nbar.norm();
+  if (fit.NumberOfPoints < APSSQuadricMinimumPoints || !(norm > 0.0) || !std::isfinite(norm))
+  {
+    return fit;
+  }
+  const Eigen::Vector3d n = nbar / norm;
+  // The frame's first axis across the normal's smallest component (never near parallel to it).
+  int smallest = 0;
+  n.cwiseAbs().minCoeff(&smallest);
+  const Eigen::Vector3d a = n.cross(Eigen::Vector3d::Unit(smallest)).normalized();
+  const Eigen::Vector3d b = n.cross(a);
+  Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  candidates(
+    [&](std::int64_t k, const double* p)
+    {
+      const Eigen::Vector3d y(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+      const double w = detail::APSSWeightScaled(y.squaredNorm(), h2, inverseH2);
+      if (w > 0.0)
+      {
+        // Scaled by h: |u|, |v| < 1, so the equations stay well conditioned.
+        const double u = y.dot(a) / h;
+        const double v = y.dot(b) / h;
+        Eigen::Matrix<double, 6, 1> phi;
+        phi << 1.0, u, v, u * u, u * v, v * v;
+        gram.noalias() += w * phi * phi.transpose();
+        rhs.noalias() += (w * y.dot(n) / h) * phi;
+        // The point's normal gives the slopes there: dz/du = -m.a / m.n, dz/dv = -m.b / m.n.
+        const Eigen::Vector3d m(normals[3 * k], normals[3 * k + 1], normals[3 * k + 2]);
+        const double mn = m.dot(n);
+        if (mn > APSSQuadricSlopeCosine)
+        {
+          Eigen::Matrix<double, 6, 1> du;
+          du << 0.0, 1.0, 0.0, 2.0 * u, v, 0.0;
+          Eigen::Matrix<double, 6, 1> dv;
+          dv << 0.0, 0.0, 1.0, 0.0, u, 2.0 * v;
+          gram.noalias() += w * (du * du.transpose() + dv * dv.transpose());
+          rhs.noalias() += (-w * m.dot(a) / mn) * du + (-w * m.dot(b) / mn) * dv;
+        }
+      }
+    });
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(gram);
+  const Eigen::Matrix<double, 6, 1> pivots = ldlt.vectorD().cwiseAbs();
+  if (ldlt.info() != Eigen::Success ||
+    !(pivots.minCoeff() > APSSQuadricPivotRatio * pivots.maxCoeff()))
+  {
+    return fit;
+  }
+  const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
+  const Eigen::Vector3d foot = Eigen::Vector3d(q[0], q[1], q[2]) + (h * c[0]) * n;
+  const Eigen::Vector3d g = (n - c[1] * a - c[2] * b).normalized();
+  if (!foot.allFinite() || !g.allFinite())
+  {
+    return fit;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    fit.Foot[k] = foot[k];
+    fit.Normal[k] = g[k];
+  }
+  // Hessian [[2 c3, c4], [c4, 2 c5]] / h in world units.
+  const double mean = (c[3] + c[5]) / h;
+  const double half = std::hypot(c[3] - c[5], c[4]) / h;
+  fit.Curvatures[0] = mean - half;
+  fit.Curvatures[1] = mean + half;
+  fit.Valid = true;
+  return fit;
+}
+
+/**
+ * Project x onto the surface of APSSQuadricFit by iterating fit and move to the foot,
+ * `iterations` times (at least once). Returns true with the point and the last fit's normal;
+ * false, with `result` = x, when a fit along the way is not Valid.
+ */
+template<typename CandidatesAt>
+bool APSSQuadricProject(const double x[3], const double* normals, CandidatesAt&& candidatesAt,
+  double h, int iterations, double result[3], double resultNormal[3])
+{
+  double y[3] = { x[0], x[1], x[2] };
+  for (int step = 0; step < std::max(iterations, 1); ++step)
+  {
+    const APSSQuadricFitResult fit = APSSQuadricFit(y, candidatesAt(y), normals, h);
+    if (!fit.Valid)
+    {
+      std::copy_n(x, 3, result);
+      return false;
+    }
+    std::copy_n(fit.Foot, 3, y);
+    std::copy_n(fit.Normal, 3, resultNormal);
+  }
+  std::copy_n(y, 3, result);
   return true;
 }
 

@@ -16,6 +16,9 @@
 // - Then NumberOfProjections times: refit the APSS at the moved point and project onto it (eq. (6);
 //   the plane case projects onto the plane).
 // - The new normal is the gradient of the last fit at the final point, turned to agree with n_i.
+// - RepulsionSurface::Quadric (our addition, used by the composite filter): the same tangential
+//   move as the plane's, then the projections onto APSSQuadricFit's height quadric, which keeps
+//   a tube's two curvatures where the sphere takes their mean.
 //
 // A particle does not move when no other particle repels it, when l' = 0, or when a fit on the
 // way is degenerate or the rotation axis undefined (l' along x_i - c): it keeps its position and
@@ -41,6 +44,27 @@ enum class RepulsionAngleMode
   ArcLength  ///< varpi = min{|l'|, Lavg} / |x - c|, at most pi/4
 };
 
+/// The surface a particle moves along.
+enum class RepulsionSurface
+{
+  Sphere, ///< the paper's APSS (APSSFit): rotation about the sphere's centre, sphere projections
+  Quadric ///< where the height quadric fitted at the particle is anisotropic (two different
+          ///< curvatures), a tangent step and projections onto it (APSSQuadricFit; a projection
+          ///< that finds no quadric leaves the particle where it is); the sphere's step elsewhere
+};
+
+/// A particle is moved along the quadric only where the quadric fitted at it is anisotropic
+/// (APSSQuadricFitResult::IsAnisotropic with these): its curvatures
+/// differ by more than 3/4 of the larger one, and that one bends the surface by more than 0.05
+/// over h. Elsewhere, on a sphere-like or flat patch, the sphere is as faithful and has less
+/// variance (four coefficients from the same points): on a coarse 10k sphere scan the quadric
+/// everywhere cost residue 0 -> 0.05 % and p95 distance 0.09 -> 0.17 % of the diagonal. A ratio
+/// of 1/2 was as good on the tubes (trefoil residue 0.48 % instead of 0.43 %). The choice is
+/// made at every step, at the particle: made once per call (at the incoming positions) or from
+/// the fit after the step (one fit fewer), the trefoil's residue doubled (0.96 %, 0.90 %).
+constexpr double RepulsionAnisotropyRatio = 0.75;
+constexpr double RepulsionAnisotropyBend = 0.05;
+
 /// What one repulsion step did.
 enum class RepulsionOutcome
 {
@@ -57,6 +81,7 @@ struct RepulsionSettings
   double AverageSpacing = 0.0; ///< Lavg of eq. (5)
   RepulsionAngleMode AngleMode = RepulsionAngleMode::AsPrinted;
   int NumberOfProjections = 3;
+  RepulsionSurface Surface = RepulsionSurface::Sphere;
 };
 
 /// The divisor k of eq. (5): 2 pi as printed, 1 for the arc-length reading.
@@ -88,6 +113,63 @@ inline void RotateAboutAxis(const double v[3], const double axis[3], double angl
     out[c] = v[c] * cosine + cross[c] * sine + axis[c] * dot * (1.0 - cosine);
   }
 }
+
+namespace detail
+{
+/// The move along the APSS sphere (or plane) fitted at x: rotation about the centre by eq. (5)'s
+/// angle (the plane: x + step tangent, tangent of length `length`), then the
+/// projections; the projected point and the last fit's unit normal. False where a fit is
+/// degenerate or the rotation undefined.
+template<typename SurfaceAt>
+bool SphereStep(const double x[3], const double tangent[3], double length, double step,
+  const double* surfaceNormals, SurfaceAt&& surfaceAt, const RepulsionSettings& settings,
+  double projected[3], double normal[3])
+{
+  const double h = settings.SupportRadius;
+  const APSSFitResult fit = APSSFit(x, surfaceAt(x), surfaceNormals, h);
+  double moved[3];
+  if (fit.Shape == APSSShape::Sphere)
+  {
+    const double v[3] = { x[0] - fit.Center[0], x[1] - fit.Center[1], x[2] - fit.Center[2] };
+    const double distance = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    double axis[3] = { v[1] * tangent[2] - v[2] * tangent[1], v[2] * tangent[0] - v[0] * tangent[2],
+      v[0] * tangent[1] - v[1] * tangent[0] };
+    const double axisLength = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    // l' along x - c: the particle's normal is far from the fit's, there is no tangent to turn in.
+    if (!(axisLength > 1e-12 * distance * length))
+    {
+      return false;
+    }
+    for (double& a : axis)
+    {
+      a /= axisLength;
+    }
+    const double angle =
+      RepulsionAngle(length, settings.AverageSpacing, distance, settings.AngleMode);
+    double w[3];
+    RotateAboutAxis(v, axis, angle, w);
+    for (int c = 0; c < 3; ++c)
+    {
+      moved[c] = fit.Center[c] + w[c];
+    }
+  }
+  else if (fit.Shape == APSSShape::Plane)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      moved[c] = x[c] + step * tangent[c];
+    }
+  }
+  else
+  {
+    return false;
+  }
+  APSSFitResult last = fit;
+  return APSSProject(moved, surfaceNormals, surfaceAt, h, settings.NumberOfProjections, 0.0,
+           projected, &last) &&
+    last.GetNormal(projected, normal);
+}
+} // namespace detail
 
 /**
  * One repulsion step of particle `self` among the particles (xyz triples `particles`, unit
@@ -132,56 +214,29 @@ RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const
     return RepulsionOutcome::NoRepulsion;
   }
 
-  const APSSFitResult fit = APSSFit(x, surfaceAt(x), surfaceNormals, h);
-  double moved[3];
-  if (fit.Shape == APSSShape::Sphere)
+  const double step =
+    std::min(length, settings.AverageSpacing) / RepulsionAngleDivisor(settings.AngleMode) / length;
+  double projected[3];
+  double normal[3];
+  if (settings.Surface == RepulsionSurface::Quadric &&
+    APSSQuadricFit(x, surfaceAt(x), surfaceNormals, h)
+      .IsAnisotropic(h, RepulsionAnisotropyRatio, RepulsionAnisotropyBend))
   {
-    const double v[3] = { x[0] - fit.Center[0], x[1] - fit.Center[1], x[2] - fit.Center[2] };
-    const double distance = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    double axis[3] = { v[1] * tangent[2] - v[2] * tangent[1], v[2] * tangent[0] - v[0] * tangent[2],
-      v[0] * tangent[1] - v[1] * tangent[0] };
-    const double axisLength = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-    // l' along x - c: the particle's normal is far from the fit's, there is no tangent to turn in.
-    if (!(axisLength > 1e-12 * distance * length))
-    {
-      return RepulsionOutcome::Degenerate;
-    }
-    for (double& a : axis)
-    {
-      a /= axisLength;
-    }
-    const double angle =
-      RepulsionAngle(length, settings.AverageSpacing, distance, settings.AngleMode);
-    double w[3];
-    RotateAboutAxis(v, axis, angle, w);
-    for (int c = 0; c < 3; ++c)
-    {
-      moved[c] = fit.Center[c] + w[c];
-    }
-  }
-  else if (fit.Shape == APSSShape::Plane)
-  {
-    const double step = std::min(length, settings.AverageSpacing) /
-      RepulsionAngleDivisor(settings.AngleMode) / length;
+    // The plane's step (the same arc length as the sphere's rotation, to first order), then the
+    // quadric's projections.
+    double moved[3];
     for (int c = 0; c < 3; ++c)
     {
       moved[c] = x[c] + step * tangent[c];
     }
+    if (!APSSQuadricProject(
+          moved, surfaceNormals, surfaceAt, h, settings.NumberOfProjections, projected, normal))
+    {
+      return RepulsionOutcome::Degenerate;
+    }
   }
-  else
-  {
-    return RepulsionOutcome::Degenerate;
-  }
-
-  double projected[3];
-  APSSFitResult last = fit;
-  if (!APSSProject(
-        moved, surfaceNormals, surfaceAt, h, settings.NumberOfProjections, 0.0, projected, &last))
-  {
-    return RepulsionOutcome::Degenerate;
-  }
-  double normal[3];
-  if (!last.GetNormal(projected, normal))
+  else if (!detail::SphereStep(
+             x, tangent, length, step, surfaceNormals, surfaceAt, settings, projected, normal))
   {
     return RepulsionOutcome::Degenerate;
   }

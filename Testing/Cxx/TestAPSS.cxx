@@ -1,6 +1,7 @@
 // The APSS kernel (Kernels/APSS.h): the closed-form algebraic-sphere fit on exact spheres (any
 // radius and centre, far from the origin too), planes, a noisy sphere and degenerate
-// neighbourhoods, and the projection of off-surface points by iterated fit and project.
+// neighbourhoods, and the projection of off-surface points by iterated fit and project; the
+// height-quadric alternative on a tube, a plane and degenerate neighbourhoods.
 #include "Kernels/APSS.h"
 #include "Kernels/Random.h"
 #include "Kernels/WLOP.h"
@@ -463,4 +464,108 @@ TEST(APSS, ProjectionReportsFailureAndKeepsThePoint)
   const double onIt[3] = { 0.0, 0.0, 2.0 };
   ASSERT_TRUE(sphere.Project(onIt, z));
   EXPECT_EQ(z[2], 1.0);
+}
+
+TEST(APSSQuadric, KeepsBothCurvaturesOfATube)
+{
+  // Exact points and normals of a cylinder of radius 0.25 about the x axis, h = 0.2 (the
+  // trefoil's tube): queries off the surface, inside the points and 0.3 h beyond the edge of a
+  // half-tube (points with y > 0 only, as at a hole's front), land on the cylinder to the height
+  // quadric's second order; the sphere cannot, having one curvature. Measured: quadric 2.6e-4,
+  // sphere 1.2e-2 off; normals within 0.015.
+  const double radius = 0.25;
+  const double h = 0.2;
+  OrientedPoints cloud;
+  for (int i = -30; i <= 30; ++i)
+  {
+    for (int j = 0; j < 64; ++j)
+    {
+      const double phi = 2.0 * Pi * j / 64.0;
+      if (std::cos(phi) < 0.0)
+      {
+        continue;
+      }
+      const double p[3] = { 0.02 * i, radius * std::cos(phi), radius * std::sin(phi) };
+      const double n[3] = { 0.0, std::cos(phi), std::sin(phi) };
+      cloud.Add(p, n);
+    }
+  }
+  double worstQuadric = 0.0;
+  double worstSphere = 0.0;
+  double worstNormal = 0.0;
+  for (int k = 0; k < 40; ++k)
+  {
+    pcc::CounterRandom random(47, 0, static_cast<std::uint64_t>(k));
+    // Around the half-tube and up to 0.3 h past its edges (phi = +-90 degrees).
+    const double phi = random.Uniform(-0.5 * Pi - 0.3 * h / radius, 0.5 * Pi + 0.3 * h / radius);
+    const double r = radius * random.Uniform(0.9, 1.1);
+    const double x[3] = { random.Uniform(-0.2, 0.2), r * std::cos(phi), r * std::sin(phi) };
+    double y[3];
+    double normal[3];
+    ASSERT_TRUE(
+      pcc::APSSQuadricProject(x, cloud.Normals.data(), AllPoints(cloud), h, 5, y, normal));
+    const double off = std::hypot(y[1], y[2]) - radius;
+    worstQuadric = std::max(worstQuadric, std::abs(off));
+    const double truth[3] = { 0.0, y[1] / (radius + off), y[2] / (radius + off) };
+    worstNormal = std::max(worstNormal, Distance(normal, truth));
+    double z[3];
+    ASSERT_TRUE(pcc::APSSProject(x, cloud.Normals.data(), AllPoints(cloud), h, 5, 0.0, z));
+    worstSphere = std::max(worstSphere, std::abs(std::hypot(z[1], z[2]) - radius));
+  }
+  std::cout << "tube: largest distance off after projection, quadric " << worstQuadric
+            << ", sphere " << worstSphere << "; normal error " << worstNormal << "\n";
+  EXPECT_LT(worstQuadric, 2e-3 * radius);
+  EXPECT_LT(worstNormal, 0.03);
+  EXPECT_GT(worstSphere, 10.0 * worstQuadric);
+}
+
+TEST(APSSQuadric, PlaneAndDegenerateNeighbourhoods)
+{
+  // A tilted plane far from the origin: the foot is the orthogonal projection, the normal exact.
+  const double normal[3] = { 0.0, 0.6, 0.8 };
+  const double origin[3] = { 1e4, -2e3, 5e2 };
+  OrientedPoints plane;
+  for (int i = -5; i <= 5; ++i)
+  {
+    for (int j = -5; j <= 5; ++j)
+    {
+      const double p[3] = { origin[0] + 0.1 * i, origin[1] + 0.08 * j, origin[2] - 0.06 * j };
+      plane.Add(p, normal);
+    }
+  }
+  const double x[3] = { origin[0] + 0.05, origin[1] + 0.1 + 0.03, origin[2] - 0.075 + 0.04 };
+  const pcc::APSSQuadricFitResult fit =
+    pcc::APSSQuadricFit(x, All(plane), plane.Normals.data(), 1.0);
+  ASSERT_TRUE(fit.Valid);
+  const double height = (x[0] - origin[0]) * normal[0] + (x[1] - origin[1]) * normal[1] +
+    (x[2] - origin[2]) * normal[2];
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(fit.Foot[c], x[c] - height * normal[c], 1e-9);
+    EXPECT_NEAR(fit.Normal[c], normal[c], 1e-9);
+  }
+  // Too few points, points on a line, and nothing within h: no fit, the point kept.
+  OrientedPoints three;
+  OrientedPoints line;
+  for (int i = 0; i < 10; ++i)
+  {
+    const double p[3] = { 0.1 * i, 0.0, 0.0 };
+    const double up[3] = { 0.0, 0.0, 1.0 };
+    line.Add(p, up);
+    if (i < pcc::APSSQuadricMinimumPoints - 1)
+    {
+      three.Add(p, up);
+    }
+  }
+  const double q[3] = { 0.3, 0.01, 0.02 };
+  EXPECT_FALSE(pcc::APSSQuadricFit(q, All(three), three.Normals.data(), 2.0).Valid);
+  EXPECT_FALSE(pcc::APSSQuadricFit(q, All(line), line.Normals.data(), 2.0).Valid);
+  EXPECT_FALSE(pcc::APSSQuadricFit(q, All(line), line.Normals.data(), 1e-3).Valid);
+  double y[3] = { -1.0, -1.0, -1.0 };
+  double n[3];
+  EXPECT_FALSE(pcc::APSSQuadricProject(q, line.Normals.data(), AllPoints(line), 2.0, 3, y, n));
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_EQ(y[c], q[c]);
+  }
 }

@@ -76,6 +76,41 @@ vtkSmartPointer<vtkPolyData> Particles(
   return pd;
 }
 
+// A tube of radius TubeRadius about the x axis (a jittered grid of spacing 0.05, 40 rings, true
+// normals) without the band InTubeBand: |x| < 0.25 on the half phi in [0, pi).
+constexpr double TubeRadius = 0.25;
+
+bool InTubeBand(double x, double phi)
+{
+  return std::abs(x) < 0.25 && phi < Pi;
+}
+
+vtkSmartPointer<vtkPolyData> TubeWithBand()
+{
+  const double spacing = 0.05;
+  const int along = 40;
+  const int around = static_cast<int>(2.0 * Pi * TubeRadius / spacing) + 1;
+  std::vector<double> xyz;
+  std::vector<double> normals;
+  for (int i = 0; i < along; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      pcc::CounterRandom random(43, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j));
+      const double x = (i - 0.5 * (along - 1)) * spacing + 0.1 * spacing * random.Gaussian();
+      double phi = (j * 2.0 * Pi) / around + 0.1 * spacing / TubeRadius * random.Gaussian();
+      phi = std::fmod(phi + 2.0 * Pi, 2.0 * Pi);
+      if (InTubeBand(x, phi))
+      {
+        continue;
+      }
+      xyz.insert(xyz.end(), { x, TubeRadius * std::cos(phi), TubeRadius * std::sin(phi) });
+      normals.insert(normals.end(), { 0.0, std::cos(phi), std::sin(phi) });
+    }
+  }
+  return Particles(xyz, normals);
+}
+
 // The Fibonacci points of the unit sphere (n over the whole sphere) outside the polar cap of
 // angular radius `cap` around +z, with their true normals.
 vtkSmartPointer<vtkPolyData> SphereWithCapHole(int n, double cap)
@@ -655,7 +690,8 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   // particle as candidates, two Jacobi iterations on the fixed incoming surface: the same
   // positions to rounding. ARC_LENGTH moves farther than the gather's margin (the fallback walk);
   // the masks leave a minority movable (the densities of only their neighbours are computed).
-  const auto check = [](vtkPolyData* cloud, double h, double lavg, int mode, bool masked)
+  const auto check = [](vtkPolyData* cloud, double h, double lavg, int mode, bool masked,
+                       int fit = vtkAPSSRepulsion::SPHERE_FIT)
   {
     const vtkIdType n = cloud->GetNumberOfPoints();
     std::vector<unsigned char> movable(static_cast<std::size_t>(n), 1);
@@ -677,6 +713,7 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
     repulsion->SetSupportRadius(h);
     repulsion->SetAverageSpacing(lavg);
     repulsion->SetAngleMode(mode);
+    repulsion->SetSurfaceFit(fit);
     repulsion->SetNumberOfIterations(2);
     repulsion->Update();
     ASSERT_EQ(repulsion->GetOutput()->GetNumberOfPoints(), n);
@@ -702,6 +739,8 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
     settings.AngleMode = mode == vtkAPSSRepulsion::ARC_LENGTH ? pcc::RepulsionAngleMode::ArcLength
                                                               : pcc::RepulsionAngleMode::AsPrinted;
     settings.NumberOfProjections = repulsion->GetNumberOfProjections();
+    settings.Surface = fit == vtkAPSSRepulsion::QUADRIC_FIT ? pcc::RepulsionSurface::Quadric
+                                                            : pcc::RepulsionSurface::Sphere;
     for (int iteration = 0; iteration < 2; ++iteration)
     {
       const std::vector<double> density = Densities(xyz, all, h);
@@ -756,9 +795,60 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   rough->ShallowCopy(sphere);
   rough->SetPoints(noisy);
   check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false);
+  check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::QUADRIC_FIT);
   const PlaneFrame frame;
   vtkSmartPointer<vtkPolyData> plane = PlaneWithHole(frame, 0.04, 0.3);
   check(plane, 0.15, 0.075, vtkAPSSRepulsion::AS_PRINTED, true);
+  check(plane, 0.15, 0.075, vtkAPSSRepulsion::ARC_LENGTH, false, vtkAPSSRepulsion::QUADRIC_FIT);
+  // Where the quadric moves the particles (on the sphere and the plane it hands them to the
+  // sphere: they are isotropic).
+  check(
+    TubeWithBand(), 0.18, 0.09, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::QUADRIC_FIT);
+}
+
+// A tube of radius 0.25 (the trefoil's) with h near its radius, and a band cut across it: the
+// fronts move along the tube's axis, where its curvature is 0, and across, where it is 4. The
+// paper's sphere takes about their mean and carries the fronts off the tube; the quadric keeps
+// both. Measured (h = 0.18, 40 iterations; error = largest | |x - axis| - 0.25 | of the
+// particles near the band): sphere 0.0284, quadric 0.0041; particles inside the band 46 and 47.
+TEST(APSSRepulsion, TubeBandStaysOnTheTubeWithTheQuadric)
+{
+  const double radius = TubeRadius;
+  vtkSmartPointer<vtkPolyData> tube = TubeWithBand();
+  const auto run = [&](int fit, double& error, int& filled)
+  {
+    vtkNew<vtkAPSSRepulsion> repulsion;
+    repulsion->SetInputData(tube);
+    repulsion->SetSurfaceFit(fit);
+    repulsion->Update();
+    EXPECT_NEAR(repulsion->GetComputedSupportRadius(), 0.18, 0.01);
+    const std::vector<double> out = PointsOf(repulsion->GetOutput());
+    error = 0.0;
+    filled = 0;
+    for (std::size_t k = 0; k < out.size(); k += 3)
+    {
+      const double phi = std::fmod(std::atan2(out[k + 2], out[k + 1]) + 2.0 * Pi, 2.0 * Pi);
+      // Near the band only: the tube's open ends grow too.
+      if (std::abs(out[k]) < 0.5)
+      {
+        error = std::max(error, std::abs(std::hypot(out[k + 1], out[k + 2]) - radius));
+      }
+      filled += InTubeBand(out[k], phi);
+    }
+  };
+  double sphereError = 0.0;
+  double quadricError = 0.0;
+  int sphereFilled = 0;
+  int quadricFilled = 0;
+  run(vtkAPSSRepulsion::SPHERE_FIT, sphereError, sphereFilled);
+  run(vtkAPSSRepulsion::QUADRIC_FIT, quadricError, quadricFilled);
+  std::printf("tube band: largest error sphere %.4f, quadric %.4f; in the band %d, %d\n",
+    sphereError, quadricError, sphereFilled, quadricFilled);
+  EXPECT_GT(sphereError, 0.015);
+  EXPECT_LT(quadricError, 0.008);
+  EXPECT_LT(quadricError, 0.25 * sphereError);
+  EXPECT_GT(quadricFilled, 20);
+  EXPECT_GE(quadricFilled, sphereFilled * 8 / 10);
 }
 
 TEST(APSSRepulsion, SameOutputForOneAndTwoThreads)

@@ -58,7 +58,10 @@ void Print(const char* label, vtkPointCloudQuality* q)
 // QUADRIC_FIT, on the particles) gives residue 0 % and 0 %, mean 0.038 %, hole fill 100 %, but p95
 // 0.129 %: the band the two views miss is filled now, by extrapolation, and less accurately than
 // the scanned part (without the wake the quadric fit gives p95 0.043 % at 23 % fill). So the p95
-// must improve on the raw scan's, not halve it.
+// must improve on the raw scan's, not halve it. Since the reach (ReachFactor 1.5): mean 0.030 %,
+// p95 0.092 %, hole fill 77.6 %. The quadric repulsion leaves this scan as it was (its fits are
+// isotropic, so the sphere moves the particles); moving every particle along the quadric instead
+// gave residue 0.05 %, p95 0.174 %: this test failed.
 TEST(ConsolidationOutliers, SmallSphereScanEndsCleanerThanItStarts)
 {
   vtkNew<vtkSampleShapeSource> sphere;

@@ -109,7 +109,9 @@ vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
 // Before the dead particles near the front were woken (and merged particles were copied): seed
 // 3 residue 0.036 %, hole fill 89.0 %; seed 1 residue 0.228 %, hole fill 93.8 %. With the
 // quadric fit of the particle normals (seed 3): accuracy mean 0.033 %, residue 0 %, completeness
-// 100 %, hole fill 100 %, NN CV 0.152, no point in the gap between the legs.
+// 100 %, hole fill 100 %, NN CV 0.152, no point in the gap between the legs. With the quadric
+// repulsion where the particles' surface is anisotropic (the legs are tubes): accuracy mean
+// 0.028 %, residue 0.0002 %, completeness 100 %, hole fill 100 %, NN CV 0.153.
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -181,6 +183,10 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // With the reach (ReachFactor 1.5): the fronts stop by themselves after 7 passes (no warning),
 // residue 1.41 %, accuracy mean 0.116 %, completeness(1 %) 96.8 %, hole fill 83.7 %, NN CV 0.171:
 // the tube's stray sheets end within 1.5 h of the scan, at the price of some hole fill.
+// With the quadric repulsion where the particles' surface is anisotropic (vtkAPSSRepulsion
+// QUADRIC_FIT: the sphere took the mean of the tube's two curvatures): 6 passes, residue 0.43 %,
+// accuracy mean 0.071 %, completeness(1 %) 97.2 %, hole fill 86.7 %, NN CV 0.160: every target
+// but the residue (<= 0.1 %) is met and asserted; the residue is guarded at its level.
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -198,19 +204,19 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   Print("trefoil  ", q);
   std::cout << "passes " << consolidation->GetNumberOfIterationsRun() << ", h "
             << consolidation->GetComputedSupportRadius() << "\n";
-  EXPECT_LT(q->GetAccuracyMedian(), 0.0015);
-  EXPECT_LT(q->GetAccuracyMean(), 0.002);
-  EXPECT_LT(q->GetOutlierResidue(), 0.02);
-  EXPECT_GE(q->GetCompleteness(1), 0.96);
+  EXPECT_LT(q->GetAccuracyMedian(), 0.001);
+  EXPECT_LE(q->GetAccuracyMean(), 0.001);
+  EXPECT_LT(q->GetOutlierResidue(), 0.006);
+  EXPECT_GE(q->GetCompleteness(1), 0.97);
   EXPECT_GE(q->GetHoleFill(), 0.8);
-  EXPECT_LE(q->GetUniformityCV(), 0.19);
+  EXPECT_LE(q->GetUniformityCV(), 0.2);
 }
 
 // The paper's Fig. 10 mode: four views, 20 % near-surface outliers (within a band around the
 // surface, so no distance threshold on the raw points removes them), 200k surface points.
 // Measured (seed 3, 2 passes): accuracy mean 0.024 % of the diagonal, residue 0.046 %,
-// completeness(1 %) 99.99 %, hole fill 99.6 % (3 % of the surface missed), NN CV 0.159; the
-// issue's targets are asserted.
+// completeness(1 %) 99.99 %, hole fill 99.6 % (3 % of the surface missed), NN CV 0.159; with the
+// quadric repulsion 0.024 %, 0.051 %, 99.97 %, 99.2 %, 0.155. The targets are asserted.
 TEST(IterativeConsolidation, FourViewScanWithNearOutliersIsCleaned)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.0, 0.2, 4);
