@@ -501,10 +501,13 @@ struct APSSQuadricFitResult
  * Why: a sphere has one curvature. Where the surface's two principal curvatures differ (a tube
  * of radius r, where the support h is close to r), the fitted sphere takes roughly their mean,
  * and a surface extrapolated along it by h leaves the tube by about (1/r - 1/R) h^2 / 2 (on the
- * 200k trefoil scan, h = 0.8 r: 1 % of D per pass). The quadric keeps both curvatures. The price
- * is variance (six coefficients from the same 40 or so points instead of four) and it needs
- * more points: Valid is false for fewer than APSSQuadricMinimumPoints weighted points, normals
- * that cancel, or points that do not determine a quadric (APSSQuadricPivotRatio).
+ * 200k trefoil scan, h = 0.8 r: 1 % of D per pass). The quadric keeps both curvatures. Fitted to
+ * the heights alone its six coefficients follow the noise where the points lie on one side (a
+ * hole's front: on a two-view scan the repulsion's fronts stalled); the normals' slopes pin them
+ * down, as the normals do the sphere's. The price is variance where a sphere would do (a sphere-
+ * like patch), so the repulsion uses it only where the fit is anisotropic (Kernels/Repulsion.h).
+ * Valid is false for fewer than APSSQuadricMinimumPoints weighted points, normals that cancel,
+ * or points that do not determine a quadric (APSSQuadricPivotRatio).
  */
 template<typename Candidates>
 APSSQuadricFitResult APSSQuadricFit(
