@@ -453,9 +453,10 @@ bool APSSProject(const double x[3], const double* normals, CandidatesAt&& candid
 /// Fewest weighted points of APSSQuadricFit(). Each point gives three equations (its height and
 /// the two slopes of its normal), so four already over-determine the six coefficients. The
 /// repulsion's fronts advance on the particles with the fewest neighbours (those ahead of the
-/// front), so this trades hole fill for accuracy: on the 200k trefoil scan (seed 3, 2 % outliers)
-/// 4 / 6 / 8 points give hole fill 85.8 / 73.7 / 69.6 % and outlier residue 0.49 / 0.14 / 0 %;
-/// the two-legged shape keeps 100 % fill only with 4 (99.2 % with 6).
+/// front), so this trades hole fill for accuracy: on the 200k trefoil scan (seed 3, 2 % outliers,
+/// every particle on the quadric) 4 / 6 / 8 points give hole fill 85.8 / 73.7 / 69.6 % and
+/// outlier residue 0.49 / 0.14 / 0 %; the two-legged shape keeps 100 % fill only with 4 (99.2 %
+/// with 6). With the repulsion's anisotropy rule 4 gives residue 0.43 %, 5 gave 0.74 %.
 constexpr int APSSQuadricMinimumPoints = 4;
 
 /// A point's normal constrains the quadric's slopes only where it is within 60 degrees of the
