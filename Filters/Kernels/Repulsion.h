@@ -16,9 +16,10 @@
 // - Then NumberOfProjections times: refit the APSS at the moved point and project onto it (eq. (6);
 //   the plane case projects onto the plane).
 // - The new normal is the gradient of the last fit at the final point, turned to agree with n_i.
-// - RepulsionSurface::Quadric (our addition, used by the composite filter): the same tangential
-//   move as the plane's, then the projections onto APSSQuadricFit's height quadric, which keeps
-//   a tube's two curvatures where the sphere takes their mean.
+// - RepulsionSurface::Quadric (our addition, used by the composite filter): where the height
+//   quadric fitted at the particle has two clearly different curvatures, the same tangential move
+//   as the plane's, then the projections onto APSSQuadricFit's quadric, which keeps a tube's two
+//   curvatures where the sphere takes their mean; the sphere's step elsewhere.
 //
 // A particle does not move when no other particle repels it, when l' = 0, or when a fit on the
 // way is degenerate or the rotation axis undefined (l' along x_i - c): it keeps its position and
