@@ -541,8 +541,16 @@ APSSQuadricFitResult APSSQuadricFit(
   n.cwiseAbs().minCoeff(&smallest);
   const Eigen::Vector3d a = n.cross(Eigen::Vector3d::Unit(smallest)).normalized();
   const Eigen::Vector3d b = n.cross(a);
-  Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  // The normal equations' lower triangle (all LDLT reads), summed by hand: the outer products
+  // of the three equations' rows as Eigen expressions cost 108 products per point, and were a
+  // quarter of a whole consolidation's time; here 21 for the height and 12 for the slopes (their
+  // rows have three nonzeros each).
+  double lower[6][6] = {};
+  double rhs[6] = {};
+  // The frame's axes in units of h: |u|, |v| < 1, so the equations stay well conditioned.
+  const Eigen::Vector3d as = a / h;
+  const Eigen::Vector3d bs = b / h;
+  const Eigen::Vector3d ns = n / h;
   candidates(
     [&](std::int64_t k, const double* p)
     {
@@ -550,35 +558,63 @@ APSSQuadricFitResult APSSQuadricFit(
       const double w = detail::APSSWeightScaled(y.squaredNorm(), h2, inverseH2);
       if (w > 0.0)
       {
-        // Scaled by h: |u|, |v| < 1, so the equations stay well conditioned.
-        const double u = y.dot(a) / h;
-        const double v = y.dot(b) / h;
-        Eigen::Matrix<double, 6, 1> phi;
-        phi << 1.0, u, v, u * u, u * v, v * v;
-        gram.noalias() += w * phi * phi.transpose();
-        rhs.noalias() += (w * y.dot(n) / h) * phi;
-        // The point's normal gives the slopes there: dz/du = -m.a / m.n, dz/dv = -m.b / m.n.
+        const double u = y.dot(as);
+        const double v = y.dot(bs);
+        const double phi[6] = { 1.0, u, v, u * u, u * v, v * v };
+        const double wz = w * y.dot(ns);
+        for (int i = 0; i < 6; ++i)
+        {
+          const double wp = w * phi[i];
+          for (int j = 0; j <= i; ++j)
+          {
+            lower[i][j] += wp * phi[j];
+          }
+          rhs[i] += wz * phi[i];
+        }
+        // The point's normal gives the slopes there: dz/du = -m.a / m.n on the row
+        // (0, 1, 0, 2u, v, 0), dz/dv = -m.b / m.n on the row (0, 0, 1, 0, u, 2v).
         const Eigen::Vector3d m(normals[3 * k], normals[3 * k + 1], normals[3 * k + 2]);
         const double mn = m.dot(n);
         if (mn > APSSQuadricSlopeCosine)
         {
-          Eigen::Matrix<double, 6, 1> du;
-          du << 0.0, 1.0, 0.0, 2.0 * u, v, 0.0;
-          Eigen::Matrix<double, 6, 1> dv;
-          dv << 0.0, 0.0, 1.0, 0.0, u, 2.0 * v;
-          gram.noalias() += w * (du * du.transpose() + dv * dv.transpose());
-          rhs.noalias() += (-w * m.dot(a) / mn) * du + (-w * m.dot(b) / mn) * dv;
+          const double wa = -w * m.dot(a) / mn;
+          const double wb = -w * m.dot(b) / mn;
+          lower[1][1] += w;
+          lower[3][1] += 2.0 * w * u;
+          lower[4][1] += w * v;
+          lower[3][3] += 4.0 * w * u * u;
+          lower[4][3] += 2.0 * w * u * v;
+          lower[4][4] += w * (u * u + v * v);
+          lower[2][2] += w;
+          lower[4][2] += w * u;
+          lower[5][2] += 2.0 * w * v;
+          lower[5][4] += 2.0 * w * u * v;
+          lower[5][5] += 4.0 * w * v * v;
+          rhs[1] += wa;
+          rhs[2] += wb;
+          rhs[3] += 2.0 * wa * u;
+          rhs[4] += wa * v + wb * u;
+          rhs[5] += 2.0 * wb * v;
         }
       }
     });
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(gram);
+  Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int i = 0; i < 6; ++i)
+  {
+    for (int j = 0; j <= i; ++j)
+    {
+      gram(i, j) = lower[i][j];
+    }
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(gram);
   const Eigen::Matrix<double, 6, 1> pivots = ldlt.vectorD().cwiseAbs();
   if (ldlt.info() != Eigen::Success ||
     !(pivots.minCoeff() > APSSQuadricPivotRatio * pivots.maxCoeff()))
   {
     return fit;
   }
-  const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
+  const Eigen::Matrix<double, 6, 1> c =
+    ldlt.solve(Eigen::Map<const Eigen::Matrix<double, 6, 1>>(rhs));
   const Eigen::Vector3d foot = Eigen::Vector3d(q[0], q[1], q[2]) + (h * c[0]) * n;
   const Eigen::Vector3d g = (n - c[1] * a - c[2] * b).normalized();
   if (!foot.allFinite() || !g.allFinite())
