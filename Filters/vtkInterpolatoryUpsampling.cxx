@@ -66,14 +66,6 @@ struct Proposal
   double Nearest;
 };
 
-vtkSmartPointer<vtkStaticPointLocator> BuildLocator(vtkPolyData* set)
-{
-  auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
-  locator->SetDataSet(set);
-  locator->BuildLocator();
-  return locator;
-}
-
 double Distance2(const double* a, const double* b)
 {
   const double dx = a[0] - b[0];
@@ -212,7 +204,7 @@ int vtkInterpolatoryUpsampling::RequestData(
   }
   {
     vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
-    vtkSmartPointer<vtkStaticPointLocator> locator = BuildLocator(set);
+    vtkSmartPointer<vtkStaticPointLocator> locator = vtkPointCloudUtilities::NewLocator(set);
     vtkNew<vtkIdList> ids;
     searchRadii.assign(centres.size(),
       vtkPointCloudUtilities::SampleSearchRadius(

@@ -154,9 +154,8 @@ vtkSmartPointer<vtkPolyData> NextParticles(
   std::vector<vtkIdType> same(static_cast<std::size_t>(count), -1);
   if (count > 0)
   {
-    vtkNew<vtkStaticPointLocator> particleLocator;
-    particleLocator->SetDataSet(particles);
-    particleLocator->BuildLocator();
+    const vtkSmartPointer<vtkStaticPointLocator> particleLocator =
+      vtkPointCloudUtilities::NewLocator(particles);
     const double tolerance = 1e-6 * h;
     vtkSMPTools::For(0, count,
       [&](vtkIdType begin, vtkIdType end)
@@ -178,9 +177,8 @@ vtkSmartPointer<vtkPolyData> NextParticles(
   if (wakeRadius > 0.0 && count > 0)
   {
     auto set = vtkPointCloudUtilities::WrapCoordinates(merged);
-    vtkNew<vtkStaticPointLocator> mergedLocator;
-    mergedLocator->SetDataSet(set);
-    mergedLocator->BuildLocator();
+    const vtkSmartPointer<vtkStaticPointLocator> mergedLocator =
+      vtkPointCloudUtilities::NewLocator(set);
     vtkSMPTools::For(0, old,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -287,9 +285,7 @@ void HoldWithinReach(
 // Mean distance of the points of `set` (at least 2) to their nearest other point.
 double MeanSpacing(vtkPolyData* set)
 {
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(set);
-  locator->BuildLocator();
+  const vtkSmartPointer<vtkStaticPointLocator> locator = vtkPointCloudUtilities::NewLocator(set);
   std::vector<double> distances(static_cast<std::size_t>(set->GetNumberOfPoints()));
   vtkSMPThreadLocalObject<vtkIdList> scratch;
   vtkSMPTools::For(0, set->GetNumberOfPoints(),
@@ -410,7 +406,7 @@ int vtkIterativeConsolidation::RequestData(
   vtkIdType inliers = n;
   // The scanned points after the outlier removal (P after pass 0; `points` grows, this locator
   // keeps its data set): the reach is measured from them.
-  vtkNew<vtkStaticPointLocator> scanned;
+  vtkSmartPointer<vtkStaticPointLocator> scanned;
   double reach = 0.0;
   const auto fail = [&](int pass, Stage stage, const std::string& message)
   {
@@ -530,8 +526,7 @@ int vtkIterativeConsolidation::RequestData(
     if (pass == 0)
     {
       inliers = points->GetNumberOfPoints();
-      scanned->SetDataSet(points);
-      scanned->BuildLocator();
+      scanned = vtkPointCloudUtilities::NewLocator(points);
       reach = this->ReachFactor * h;
     }
     if (this->CheckAbort())

@@ -129,9 +129,7 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
   }
 
   const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(input);
-  locator->BuildLocator();
+  const vtkSmartPointer<vtkStaticPointLocator> locator = vtkPointCloudUtilities::NewLocator(input);
 
   pcc::NeighborLists neighbors;
   neighbors.Ids.resize(static_cast<std::size_t>(n) * k);

@@ -264,8 +264,7 @@ public:
     this->Reach = std::sqrt(reach2 / 3.0) * (1.0 + 1e-9);
     this->NumberOfTriangles = static_cast<vtkIdType>(numberOfTriangles);
     this->Corners->SetPoints(used);
-    this->CornerLocator->SetDataSet(this->Corners);
-    this->CornerLocator->BuildLocator();
+    this->CornerLocator = vtkPointCloudUtilities::NewLocator(this->Corners);
     if (!this->LargeTriangleIds.empty())
     {
       this->LargeTriangles->SetPoints(points);
@@ -346,7 +345,7 @@ private:
   vtkIdType NumberOfTriangles = 0;
   double Reach = 0.0; // L / sqrt(3), with a margin
   vtkNew<vtkPolyData> Corners;
-  vtkNew<vtkStaticPointLocator> CornerLocator;
+  vtkSmartPointer<vtkStaticPointLocator> CornerLocator;
   vtkNew<vtkPolyData> LargeTriangles;
   vtkNew<vtkStaticCellLocator> LargeLocator;
 };
@@ -513,16 +512,14 @@ int vtkPointCloudQuality::RequestData(vtkInformation* vtkNotUsed(request),
   const double diagonal = triangles.Bounds.GetDiagonalLength();
 
   const SurfaceDistance surfaceDistance(triangles, surface);
-  vtkNew<vtkStaticPointLocator> pointLocator;
-  pointLocator->SetDataSet(input);
-  pointLocator->BuildLocator();
+  const vtkSmartPointer<vtkStaticPointLocator> pointLocator =
+    vtkPointCloudUtilities::NewLocator(input);
   const bool haveRaw = raw != nullptr;
   const bool rawHasPoints = haveRaw && raw->GetNumberOfPoints() > 0;
-  vtkNew<vtkStaticPointLocator> rawLocator;
+  vtkSmartPointer<vtkStaticPointLocator> rawLocator;
   if (rawHasPoints)
   {
-    rawLocator->SetDataSet(raw);
-    rawLocator->BuildLocator();
+    rawLocator = vtkPointCloudUtilities::NewLocator(raw);
   }
   this->UpdateProgress(0.05);
 

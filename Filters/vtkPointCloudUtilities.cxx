@@ -31,6 +31,39 @@
 
 vtkStandardNewMacro(vtkPointCloudUtilities);
 
+namespace
+{
+// vtkPointCloudUtilities::NewLocator's locator: the first BuildLocator() builds, later ones
+// return at once.
+class BuildOnceLocator : public vtkStaticPointLocator
+{
+public:
+  static BuildOnceLocator* New();
+  vtkTypeMacro(BuildOnceLocator, vtkStaticPointLocator);
+
+  void BuildLocator() override
+  {
+    if (!this->Built)
+    {
+      this->Superclass::BuildLocator();
+      this->Built = true;
+    }
+  }
+
+private:
+  bool Built = false;
+};
+vtkStandardNewMacro(BuildOnceLocator);
+} // namespace
+
+vtkSmartPointer<vtkStaticPointLocator> vtkPointCloudUtilities::NewLocator(vtkDataSet* set)
+{
+  vtkNew<BuildOnceLocator> locator;
+  locator->SetDataSet(set);
+  locator->BuildLocator();
+  return vtkSmartPointer<vtkStaticPointLocator>(locator.GetPointer());
+}
+
 void vtkPointCloudUtilities::GenerateVertexCells(vtkPolyData* pd)
 {
   const vtkIdType n = pd->GetNumberOfPoints();
@@ -271,9 +304,7 @@ double vtkPointCloudUtilities::ComputeAverageSpacing(std::vector<double>& xyz, i
 {
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(set);
-  locator->BuildLocator();
+  const vtkSmartPointer<vtkStaticPointLocator> locator = NewLocator(set);
   std::vector<vtkIdType> all(static_cast<std::size_t>(n));
   std::iota(all.begin(), all.end(), vtkIdType(0));
   vtkNew<vtkIdList> sampleIds;
@@ -334,7 +365,7 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(std::vector<double>& xy
     requested[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
   }
   // Its threaded build: points binned in parallel, then one sort of (bucket, id) pairs.
-  vtkNew<vtkStaticPointLocator> locator;
+  vtkNew<BuildOnceLocator> locator;
   locator->SetDataSet(set);
   locator->AutomaticOff();
   locator->SetDivisions(requested);
@@ -351,9 +382,9 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(std::vector<double>& xy
     grid.InverseSpacing[axis] = spacing[axis] > 0.0 ? 1.0 / spacing[axis] : 0.0;
   }
   // VTK 9.2 has no bulk accessor for the buckets' offsets or ids, only these two per-bucket
-  // calls, and each first re-runs BuildLocator's up-to-date check (the data set's modification
-  // time): both loops are threaded, and the empty buckets (most of them: a surface in a 3D grid)
-  // cost one count each.
+  // calls (each without the up-to-date check: the locator builds once, see NewLocator): both
+  // loops are threaded, and the empty buckets (most of them: a surface in a 3D grid) cost one
+  // count each.
   const vtkIdType buckets =
     static_cast<vtkIdType>(grid.Divisions[0]) * grid.Divisions[1] * grid.Divisions[2];
   grid.Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);

@@ -83,6 +83,17 @@ public:
   static void ComputeNearestOtherDistances(vtkPointSet* points, vtkStaticPointLocator* locator,
     vtkIdList* scratch, vtkIdType begin, vtkIdType end, double* distances);
 
+  /**
+   * A vtkStaticPointLocator built on `set`, which never rebuilds: `set` must not change while the
+   * locator is used. Why: in VTK 9.2 every query (FindClosestPoint, FindPointsWithinRadius, ...)
+   * and per-bucket accessor first calls BuildLocator(), whose up-to-date check asks the data set
+   * for its modification time, a walk of all its arrays; in a consolidation's millions of queries
+   * that check alone was 5 % of the time. Not wrapped: a Python caller uses the stock locator.
+   */
+#ifndef __VTK_WRAP__
+  static vtkSmartPointer<vtkStaticPointLocator> NewLocator(vtkDataSet* set);
+#endif
+
 #ifndef __VTK_WRAP__
   ///@{
   /**
