@@ -61,7 +61,8 @@ void Print(const char* label, vtkPointCloudQuality* q)
 // must improve on the raw scan's, not halve it. Since the reach (ReachFactor 1.5): mean 0.030 %,
 // p95 0.092 %, hole fill 77.6 %. The quadric repulsion leaves this scan as it was (its fits are
 // isotropic, so the sphere moves the particles); moving every particle along the quadric instead
-// gave residue 0.05 %, p95 0.174 %: this test failed.
+// gave residue 0.05 %, p95 0.174 %: this test failed. Two projections a repulsion step: mean
+// 0.030 %, p95 0.091 %, hole fill 76.7 %.
 TEST(ConsolidationOutliers, SmallSphereScanEndsCleanerThanItStarts)
 {
   vtkNew<vtkSampleShapeSource> sphere;

@@ -111,7 +111,8 @@ vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
 // quadric fit of the particle normals (seed 3): accuracy mean 0.033 %, residue 0 %, completeness
 // 100 %, hole fill 100 %, NN CV 0.152, no point in the gap between the legs. With the quadric
 // repulsion where the particles' surface is anisotropic (the legs are tubes): accuracy mean
-// 0.028 %, residue 0.0002 %, completeness 100 %, hole fill 100 %, NN CV 0.153.
+// 0.028 %, residue 0.0002 %, completeness 100 %, hole fill 100 %, NN CV 0.153; the same with
+// two projections a repulsion step (NN CV 0.154).
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -186,7 +187,9 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // With the quadric repulsion where the particles' surface is anisotropic (vtkAPSSRepulsion
 // QUADRIC_FIT: the sphere took the mean of the tube's two curvatures): 6 passes, residue 0.43 %,
 // accuracy mean 0.071 %, completeness(1 %) 97.2 %, hole fill 86.7 %, NN CV 0.160: every target
-// but the residue (<= 0.1 %) is met and asserted; the residue is guarded at its level.
+// but the residue (<= 0.1 %) is met and asserted; the residue is guarded at its level. With two
+// projections a repulsion step: 7 passes, residue 0.46 %, accuracy mean 0.073 %, completeness
+// 97.4 %, hole fill 87.2 %, NN CV 0.170 (the residue's source: docs/ALGORITHM.md).
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -216,7 +219,8 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 // surface, so no distance threshold on the raw points removes them), 200k surface points.
 // Measured (seed 3, 2 passes): accuracy mean 0.024 % of the diagonal, residue 0.046 %,
 // completeness(1 %) 99.99 %, hole fill 99.6 % (3 % of the surface missed), NN CV 0.159; with the
-// quadric repulsion 0.024 %, 0.051 %, 99.97 %, 99.2 %, 0.155. The targets are asserted.
+// quadric repulsion 0.024 %, 0.051 %, 99.97 %, 99.2 %, 0.155; with two projections a repulsion
+// step 0.023 %, 0.007 %, 100 %, 100 %, 0.156. The targets are asserted.
 TEST(IterativeConsolidation, FourViewScanWithNearOutliersIsCleaned)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.0, 0.2, 4);
