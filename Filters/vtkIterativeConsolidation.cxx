@@ -549,9 +549,8 @@ int vtkIterativeConsolidation::RequestData(
       // Lavg / (2 pi), so it starts close to the APSS), for speed at the same quality. Measured
       // (200k points, seed 3; 3 -> 2): CPU of the trefoil test's run 27.8 -> 23.7 s (7 passes
       // instead of 6); trefoil residue 0.43 -> 0.46 %, completeness(1 %) 97.2 -> 97.4 %, hole
-      // fill 86.7
-      // -> 87.2 %; two-legs and Fig. 10 scans unchanged or better (Fig. 10 residue 0.051 ->
-      // 0.007 %). One projection: 21.2 s, but trefoil completeness 96.8 % (target 97 %).
+      // fill 86.7 -> 87.2 %; two-legs and Fig. 10 scans unchanged or better (Fig. 10 residue
+      // 0.051 -> 0.007 %). One projection: 21.2 s, but trefoil completeness 96.8 % (target 97 %).
       repulsion->SetNumberOfProjections(2);
       if (!(error = runner.Run(repulsion, base + 0.55 * share, base + 0.85 * share)).empty())
       {

@@ -542,9 +542,9 @@ APSSQuadricFitResult APSSQuadricFit(
   const Eigen::Vector3d a = n.cross(Eigen::Vector3d::Unit(smallest)).normalized();
   const Eigen::Vector3d b = n.cross(a);
   // The normal equations' lower triangle (all LDLT reads), summed by hand: the outer products
-  // of the three equations' rows as Eigen expressions cost 108 products per point, and were a
-  // quarter of a whole consolidation's time; here 21 for the height and 12 for the slopes (their
-  // rows have three nonzeros each).
+  // of the three equations' rows as Eigen expressions cost 108 products per point (7 % of a
+  // whole consolidation's time, the fit a third of it); here 21 for the height and 12 for the
+  // slopes (their rows have three nonzeros each).
   double lower[6][6] = {};
   double rhs[6] = {};
   // The frame's axes in units of h: |u|, |v| < 1, so the equations stay well conditioned.
