@@ -16,9 +16,10 @@
  *    particles leaves P (vtkConsolidationSelection, RemoveFar);
  * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST, with the quadric fit,
  *    which stays right at the open edge of the scanned patch);
- * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion),
- *    which extrapolates the surface into the regions the scanner missed, no farther than
- *    ReachFactor x h from a scanned point (a particle carried farther stays where it was);
+ * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion,
+ *    QUADRIC_FIT, two projections a step), which extrapolates the surface into the regions the
+ *    scanner missed, no farther than ReachFactor x h from a scanned point (a particle carried
+ *    farther stays where it was);
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
  * 6. merge: every up-sampled point within ReachFactor x h of a scanned point and with no point of
  *    P within L_pnt/2 joins P
