@@ -83,6 +83,7 @@ public:
   static void ComputeNearestOtherDistances(vtkPointSet* points, vtkStaticPointLocator* locator,
     vtkIdList* scratch, vtkIdType begin, vtkIdType end, double* distances);
 
+#ifndef __VTK_WRAP__
   /**
    * A vtkStaticPointLocator built on `set`, which never rebuilds: `set` must not change while the
    * locator is used. Why: in VTK 9.2 every query (FindClosestPoint, FindPointsWithinRadius, ...)
@@ -90,11 +91,8 @@ public:
    * for its modification time, a walk of all its arrays; in a consolidation's millions of queries
    * that check alone was 5 % of the time. Not wrapped: a Python caller uses the stock locator.
    */
-#ifndef __VTK_WRAP__
   static vtkSmartPointer<vtkStaticPointLocator> NewLocator(vtkDataSet* set);
-#endif
 
-#ifndef __VTK_WRAP__
   ///@{
   /**
    * The filters' shared glue between VTK data and the kernels' plain arrays:
