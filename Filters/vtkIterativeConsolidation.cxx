@@ -650,6 +650,9 @@ int vtkIterativeConsolidation::RequestData(
       std::sqrt(static_cast<double>(particles->GetNumberOfPoints()) / static_cast<double>(inliers));
   if (this->OutputMode == CONSOLIDATED)
   {
+    // P and the scanned points are not needed here: released before the refinement, the peak.
+    points = nullptr;
+    scanned = nullptr;
     vtkNew<vtkInterpolatoryUpsampling> refinement;
     refinement->SetInputData(particles);
     refinement->SetSupportRadius(h);

@@ -31,6 +31,9 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 using namespace pcc::cli;
 
@@ -854,6 +857,13 @@ int main(int argc, char** argv)
         { "no-outliers", "no-repulsion" }, RunUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };
+#if defined(__GLIBC__)
+  // glibc raises its mmap threshold to the size of every large block freed (up to 32 MiB), so
+  // after the first stage the filters' arrays of 1-30 MB come from the heap, which keeps their
+  // pages when they are freed. A fixed threshold maps them and gives them back. `consolidate
+  // run` on 200k points: peak resident memory 192 -> 171 MB, CPU time unchanged.
+  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+#endif
   MessageCapture::Install();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
     std::string(argv[1]) == "help")
