@@ -247,7 +247,8 @@ int vtkConsolidationSelection::MergeNew(vtkPointSet* p, vtkPointSet* q, vtkPolyD
   }
 
   const pcc::BucketedPoints pGrid = Bucket(p);
-  const double spacing = pcc::Mean(NearestOtherDistances(pGrid));
+  // Factor 0: MinimumMergeDistance alone, so L_pnt is not measured (a walk over all of P).
+  const double spacing = this->Factor > 0.0 ? pcc::Mean(NearestOtherDistances(pGrid)) : 0.0;
   this->ComputedSpacing = spacing;
   this->UpdateProgress(0.4);
   if (this->CheckAbort())

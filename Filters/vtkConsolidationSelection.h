@@ -72,7 +72,8 @@ public:
   ///@{
   /**
    * MergeNew: a q is merged when no p lies within Factor x L_pnt of it. Default 0.5 (the
-   * paper's L_pnt / 2), range [0, 100].
+   * paper's L_pnt / 2), range [0, 100]. 0: MinimumMergeDistance alone, and L_pnt is not
+   * measured (GetComputedSpacing() reports 0).
    */
   vtkSetClampMacro(Factor, double, 0.0, 100.0);
   vtkGetMacro(Factor, double);
@@ -102,7 +103,7 @@ public:
   ///@{
   /**
    * Results of the last execution: the radius RemoveFar used, the L_pnt MergeNew measured (0
-   * in the other mode), the number of points of P removed and of Q merged.
+   * in the other mode and with Factor 0), the number of points of P removed and of Q merged.
    */
   vtkGetMacro(ComputedRadius, double);
   vtkGetMacro(ComputedSpacing, double);

@@ -593,6 +593,10 @@ int vtkIterativeConsolidation::RequestData(
     merge->SetInputData(0, points);
     merge->SetInputData(1, candidates);
     merge->SetIteration(pass);
+    // The floor h / 3 alone: the paper's L_pnt / 2 of the dense P is always below it (P's
+    // spacing is that of the particles, about h / 2, times the square root of the particle
+    // fraction), so measuring L_pnt on all of P every pass would change nothing.
+    merge->SetFactor(0.0);
     merge->SetMinimumMergeDistance(h / 3.0);
     if (!(error = runner.Run(merge, base + 0.95 * share, base + share)).empty())
     {

@@ -113,6 +113,35 @@ TEST(ConsolidationSelection, RemoveFarSetRadius)
   EXPECT_EQ(Tags(filter->GetOutput()), (std::vector<int>{ 14 }));
 }
 
+TEST(ConsolidationSelection, MergeNewMinimumMergeDistance)
+{
+  // P on the x axis at 0..3 (L_pnt = 1); nearest-p distances of Q: 0.2, sqrt(0.5), 2, 0.5.
+  auto p = MakeCloud({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } });
+  auto q = MakeCloud({ { 0.2, 0, 0 }, { 1.5, 0.5, 0 }, { 5, 0, 0 }, { 3, 0.5, 0 } });
+  const auto merged = [&](double factor, double minimum, double& spacing)
+  {
+    vtkNew<vtkConsolidationSelection> filter;
+    filter->SetInputData(0, p);
+    filter->SetInputData(1, q);
+    filter->SetModeToMergeNew();
+    filter->SetFactor(factor);
+    filter->SetMinimumMergeDistance(minimum);
+    filter->Update();
+    spacing = filter->GetComputedSpacing();
+    return filter->GetNumberOfMergedPoints();
+  };
+  double spacing = -1.0;
+  // The larger of Factor x L_pnt and the minimum decides: 1.0 leaves the point 2 away only.
+  EXPECT_EQ(merged(0.5, 1.0, spacing), 1);
+  EXPECT_DOUBLE_EQ(spacing, 1.0);
+  // A minimum below L_pnt / 2 changes nothing.
+  EXPECT_EQ(merged(0.5, 0.3, spacing), 2);
+  // Factor 0: the minimum alone (0.6 lets sqrt(0.5) through), and L_pnt is not measured.
+  EXPECT_EQ(merged(0.0, 0.6, spacing), 2);
+  EXPECT_EQ(spacing, 0.0);
+  EXPECT_EQ(merged(0.0, 0.75, spacing), 1);
+}
+
 TEST(ConsolidationSelection, MergeNewWithoutArrays)
 {
   // P on the x axis at 0..3: L_pnt = 1, threshold 0.5.
