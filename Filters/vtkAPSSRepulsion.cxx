@@ -116,13 +116,28 @@ int vtkAPSSRepulsion::RequestData(
   }
   vtkDataArray* aliveArray = inPD->GetArray("Alive");
   vtkDataArray* frozenArray = inPD->GetArray("Frozen");
-  for (vtkDataArray* mask : { aliveArray, frozenArray })
+  vtkDataArray* confidenceArray = inPD->GetArray("Confidence");
+  for (vtkDataArray* mask : { aliveArray, frozenArray, confidenceArray })
   {
     if (mask && mask->GetNumberOfTuples() != n)
     {
       vtkErrorMacro("The array \"" << mask->GetName() << "\" has " << mask->GetNumberOfTuples()
                                    << " tuples for " << n << " particles.");
       return 1;
+    }
+  }
+  if (confidenceArray)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double value = confidenceArray->GetComponent(i, 0);
+      if (confidenceArray->GetNumberOfComponents() != 1 || !(value > 0.0 && value <= 1.0))
+      {
+        vtkErrorMacro("The array \"Confidence\" must have 1 component with values in (0, 1] (got "
+          << confidenceArray->GetNumberOfComponents() << " components, value " << value
+          << " at particle " << i << ").");
+        return 1;
+      }
     }
   }
   std::vector<double> particles = vtkPointCloudUtilities::GetCoordinates(input->GetPoints());
@@ -187,10 +202,17 @@ int vtkAPSSRepulsion::RequestData(
   // Buckets of h / 2: a gather of radius 1.1 h reads at most 6 x 6 rows of them.
   const pcc::BucketedPoints surfaceGrid = vtkPointCloudUtilities::BucketPoints(surface, 0.5 * h);
   std::vector<double> surfaceNormals(normals.size());
+  std::vector<double> surfaceConfidence(confidenceArray ? static_cast<std::size_t>(n) : 0);
   for (vtkIdType s = 0; s < n; ++s)
   {
     std::copy_n(&normals[3 * surfaceGrid.Ids[s]], 3, &surfaceNormals[3 * s]);
+    if (confidenceArray)
+    {
+      surfaceConfidence[s] = confidenceArray->GetComponent(surfaceGrid.Ids[s], 0);
+    }
   }
+  const pcc::APSSPoints surfacePoints(
+    surfaceNormals.data(), confidenceArray ? surfaceConfidence.data() : nullptr);
   // Larger than a move of the AS_PRINTED reading (at most Lavg / (2 pi) = h / (4 pi) = 0.08 h
   // with the automatic h, before a projection of a small fraction of that): the fit and the
   // projections of a step read the surface points within h + margin of the particle, gathered
@@ -298,7 +320,7 @@ int vtkAPSSRepulsion::RequestData(
           gathered.Gather(surfaceGrid, anchor, h + margin);
           const pcc::RepulsionOutcome outcome =
             pcc::RepulsionStep(s, grid.Coordinates.data(), sortedNormals.data(), density.data(),
-              grid.Near(anchor, cutoff), surfaceNormals.data(), surfaceAt, settings, y, m);
+              grid.Near(anchor, cutoff), surfacePoints, surfaceAt, settings, y, m);
           if (outcome == pcc::RepulsionOutcome::Degenerate)
           {
             ++stuck;

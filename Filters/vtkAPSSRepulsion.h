@@ -19,7 +19,11 @@
  * normals or else an array named "Normals" (3 components), and optionally "Alive" (nonzero = may
  * move; no array = all alive) and "Frozen" (nonzero = never moves). Particles that are not Alive,
  * or Frozen, keep their coordinates and normals bit for bit, but still repel and still define the
- * surface.
+ * surface. An optional "Confidence" array (1 component, values in (0, 1]) multiplies each
+ * particle's weight in the surface fits (Kernels/APSS.h, APSSPoints), so that where trusted
+ * particles are within h the surface follows them: vtkIterativeConsolidation sets it from the
+ * distance to the scan, so the fronts extrapolate from the scanned surface, not from the
+ * extrapolated particles of earlier passes.
  *
  * h is SupportRadius, or when that is 0, SupportRadiusFactor x Lavg with Lavg the mean distance
  * of a particle to its 20 nearest particles (as vtkWLOPFilter). Lavg, the bound of eq. (5), is
@@ -39,8 +43,9 @@
  * "Normals" (float[3], the active normals); one vertex cell per particle.
  *
  * Bad input (fewer than 3 particles, a NaN, infinite or larger than 1e100 coordinate, all
- * particles at one place, no normals, a normal that is zero or not finite, Alive or Frozen arrays
- * of the wrong length) gives an error and an empty output. A particle whose fit is degenerate
+ * particles at one place, no normals, a normal that is zero or not finite, Alive, Frozen or
+ * Confidence arrays of the wrong length, a Confidence not in (0, 1]) gives an error and an empty
+ * output. A particle whose fit is degenerate
  * (too few neighbours, collinear neighbours) stays where it is; the count is reported.
  *
  * @warning Every pass is threaded with vtkSMPTools and writes its results by index; sums run in

@@ -282,6 +282,42 @@ void HoldWithinReach(
   moved->SetPoints(xyz);
 }
 
+// The fits of the repulsion weigh a particle by exp(-(d / (ConfidenceScale h))^2), d its distance
+// to the nearest scanned point (at most 2 h: a weight of e^-100, never 0). Each pass extrapolates
+// from the surface of the particles so far, so with equal weights a front extrapolates from the
+// front of the pass before, and its errors compound pass by pass; weighted, wherever scanned-side
+// particles are within h the surface follows them. Measured on the 200k trefoil scan (seeds 3, 5,
+// 7; docs/ALGORITHM.md): residue 0.46 / 0.81 / 0.85 % with equal weights, 0.27 / 0.30 / 0.36 %
+// with the scale 1/5, and accuracy, completeness and hole fill better too; scales from 1/6.3 to
+// 1/3.2 did about as well, 1/10 lost hole fill (84-87 %).
+constexpr double ConfidenceScale = 0.2;
+
+// `particles` with the array "Confidence" (see ConfidenceScale) from the scanned points.
+void AddScanConfidence(vtkPolyData* particles, vtkStaticPointLocator* scanned, double h)
+{
+  vtkNew<vtkDoubleArray> confidence;
+  confidence->SetName("Confidence");
+  confidence->SetNumberOfValues(particles->GetNumberOfPoints());
+  const double farthest = 2.0 * h;
+  const double scale2 = ConfidenceScale * ConfidenceScale * h * h;
+  vtkSMPTools::For(0, particles->GetNumberOfPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      double x[3];
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        particles->GetPoint(i, x);
+        double d2 = 0.0;
+        if (scanned->FindClosestPointWithinRadius(farthest, x, d2) < 0)
+        {
+          d2 = farthest * farthest;
+        }
+        confidence->SetValue(i, std::exp(-d2 / scale2));
+      }
+    });
+  particles->GetPointData()->AddArray(confidence);
+}
+
 // Mean distance of the points of `set` (at least 2) to their nearest other point.
 double MeanSpacing(vtkPolyData* set)
 {
@@ -537,6 +573,7 @@ int vtkIterativeConsolidation::RequestData(
     // 4. Repulsion of the Alive particles along the APSS.
     if (this->EnableRepulsion && this->RepulsionIterations > 0)
     {
+      AddScanConfidence(particles, scanned, h);
       vtkNew<vtkAPSSRepulsion> repulsion;
       repulsion->SetInputData(particles);
       repulsion->SetRepulsionMu(this->RepulsionMu);
@@ -557,6 +594,7 @@ int vtkIterativeConsolidation::RequestData(
         return fail(pass, REPULSION_STAGE, error);
       }
       auto moved = Keep(repulsion->GetOutput());
+      moved->GetPointData()->RemoveArray("Confidence");
       // The loop cannot tell a hole from a real (open) border, and extends both every pass:
       // the reach bounds how far. A particle carried past it goes back rather than away, so the
       // border keeps its particles and the fronts stop once the band within the reach is full.

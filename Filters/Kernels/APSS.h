@@ -97,6 +97,26 @@ inline double APSSWeightScaled(double r2, double h2, double inverseH2)
 }
 } // namespace detail
 
+/**
+ * The oriented points a fit reads, indexed as its candidates: unit normals (xyz triples) and,
+ * when given, a confidence per point in (0, 1] that multiplies its weight (nullptr: 1 for all).
+ * Only the ratios of the confidences matter: the fits are weighted least squares. Converts from
+ * the normals alone.
+ */
+struct APSSPoints
+{
+  APSSPoints(const double* normals, const double* confidence = nullptr)
+    : Normals(normals)
+    , Confidence(confidence)
+  {
+  }
+  /// The confidence of point k.
+  double Factor(std::int64_t k) const { return this->Confidence ? this->Confidence[k] : 1.0; }
+
+  const double* Normals;
+  const double* Confidence;
+};
+
 /// What a fit found.
 enum class APSSShape
 {
@@ -238,14 +258,14 @@ inline APSSFitResult DegenerateFit(APSSDegeneracy why, int numberOfPoints, const
  * Fit the algebraic sphere at query point q to the oriented points that `candidates` lists: a
  * callable `candidates(f)` calling f(index, xyz pointer) once per candidate in a fixed order (as
  * the WLOP kernels take them: pcc::Neighbors over an id list, or a bucket walk of
- * Kernels/BucketedPoints.h), with the unit normal of candidate `index` at normals + 3 index.
- * Weighted by APSSWeight with support radius h > 0: candidates at h or farther get no weight, so
- * a list may hold far points. See the file comment for the formulas, the plane case and the
+ * Kernels/BucketedPoints.h), with the unit normal of candidate `index` at points.Normals +
+ * 3 index. Weighted by APSSWeight with support radius h > 0, times the point's confidence:
+ * candidates at h or farther get no weight, so a list may hold far points. See the file comment for the formulas, the plane case and the
  * degenerate cases.
  */
 template<typename Candidates>
 APSSFitResult APSSFit(
-  const double q[3], const Candidates& candidates, const double* normals, double h)
+  const double q[3], const Candidates& candidates, const APSSPoints& points, double h)
 {
   const double h2 = h * h;
   const double inverseH2 = 1.0 / h2;
@@ -259,11 +279,11 @@ APSSFitResult APSSFit(
     [&](std::int64_t k, const double* p)
     {
       const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
-      const double w =
+      const double w = points.Factor(k) *
         detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
       if (w > 0.0)
       {
-        const double* n = normals + 3 * k;
+        const double* n = points.Normals + 3 * k;
         ++used;
         weight += w;
         for (int c = 0; c < 3; ++c)
@@ -290,11 +310,11 @@ APSSFitResult APSSFit(
     [&](std::int64_t k, const double* p)
     {
       const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
-      const double w =
+      const double w = points.Factor(k) *
         detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
       if (w > 0.0)
       {
-        const double* n = normals + 3 * k;
+        const double* n = points.Normals + 3 * k;
         const double d[3] = { y[0] - ybar[0], y[1] - ybar[1], y[2] - ybar[2] };
         // The lower triangle only: the eigen solver reads no more.
         for (int a = 0; a < 3; ++a)
@@ -401,20 +421,20 @@ APSSFitResult APSSFit(
  * position, move to the closest point of the fitted sphere or plane, at most `iterations` times,
  * stopping early once a step moves by `tolerance` or less (0: always `iterations` steps).
  * `candidatesAt(const double y[3])` returns the candidates near y (at least those closer than h)
- * as APSSFit takes them, indices into the unit `normals`.
+ * as APSSFit takes them, indices into `points`.
  *
  * Returns true with the projected point in `result` (and the last fit in `lastFit` when given);
  * false when a fit along the way is degenerate or a projection undefined, with `result` = x: a
  * point is never left half-way. iterations = 0 returns x and true without fitting.
  */
 template<typename CandidatesAt>
-bool APSSProject(const double x[3], const double* normals, CandidatesAt&& candidatesAt, double h,
+bool APSSProject(const double x[3], const APSSPoints& points, CandidatesAt&& candidatesAt, double h,
   int iterations, double tolerance, double result[3], APSSFitResult* lastFit = nullptr)
 {
   double y[3] = { x[0], x[1], x[2] };
   for (int step = 0; step < iterations; ++step)
   {
-    const APSSFitResult fit = APSSFit(y, candidatesAt(y), normals, h);
+    const APSSFitResult fit = APSSFit(y, candidatesAt(y), points, h);
     double z[3];
     if (!fit.Project(y, z))
     {
@@ -512,7 +532,7 @@ struct APSSQuadricFitResult
  */
 template<typename Candidates>
 APSSQuadricFitResult APSSQuadricFit(
-  const double q[3], const Candidates& candidates, const double* normals, double h)
+  const double q[3], const Candidates& candidates, const APSSPoints& points, double h)
 {
   APSSQuadricFitResult fit;
   const double h2 = h * h;
@@ -522,12 +542,13 @@ APSSQuadricFitResult APSSQuadricFit(
     [&](std::int64_t k, const double* p)
     {
       const double y[3] = { p[0] - q[0], p[1] - q[1], p[2] - q[2] };
-      const double w =
+      const double w = points.Factor(k) *
         detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
       if (w > 0.0)
       {
         ++fit.NumberOfPoints;
-        nbar += w * Eigen::Vector3d(normals[3 * k], normals[3 * k + 1], normals[3 * k + 2]);
+        const double* m = points.Normals + 3 * k;
+        nbar += w * Eigen::Vector3d(m[0], m[1], m[2]);
       }
     });
   const double norm = nbar.norm();
@@ -555,7 +576,7 @@ APSSQuadricFitResult APSSQuadricFit(
     [&](std::int64_t k, const double* p)
     {
       const Eigen::Vector3d y(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-      const double w = detail::APSSWeightScaled(y.squaredNorm(), h2, inverseH2);
+      const double w = points.Factor(k) * detail::APSSWeightScaled(y.squaredNorm(), h2, inverseH2);
       if (w > 0.0)
       {
         const double u = y.dot(as);
@@ -573,7 +594,8 @@ APSSQuadricFitResult APSSQuadricFit(
         }
         // The point's normal gives the slopes there: dz/du = -m.a / m.n on the row
         // (0, 1, 0, 2u, v, 0), dz/dv = -m.b / m.n on the row (0, 0, 1, 0, u, 2v).
-        const Eigen::Vector3d m(normals[3 * k], normals[3 * k + 1], normals[3 * k + 2]);
+        const double* mk = points.Normals + 3 * k;
+        const Eigen::Vector3d m(mk[0], mk[1], mk[2]);
         const double mn = m.dot(n);
         if (mn > APSSQuadricSlopeCosine)
         {
@@ -641,13 +663,13 @@ APSSQuadricFitResult APSSQuadricFit(
  * false, with `result` = x, when a fit along the way is not Valid.
  */
 template<typename CandidatesAt>
-bool APSSQuadricProject(const double x[3], const double* normals, CandidatesAt&& candidatesAt,
+bool APSSQuadricProject(const double x[3], const APSSPoints& points, CandidatesAt&& candidatesAt,
   double h, int iterations, double result[3], double resultNormal[3])
 {
   double y[3] = { x[0], x[1], x[2] };
   for (int step = 0; step < std::max(iterations, 1); ++step)
   {
-    const APSSQuadricFitResult fit = APSSQuadricFit(y, candidatesAt(y), normals, h);
+    const APSSQuadricFitResult fit = APSSQuadricFit(y, candidatesAt(y), points, h);
     if (!fit.Valid)
     {
       std::copy_n(x, 3, result);

@@ -123,11 +123,11 @@ namespace detail
 /// degenerate or the rotation undefined.
 template<typename SurfaceAt>
 bool SphereStep(const double x[3], const double tangent[3], double length, double step,
-  const double* surfaceNormals, SurfaceAt&& surfaceAt, const RepulsionSettings& settings,
+  const APSSPoints& surface, SurfaceAt&& surfaceAt, const RepulsionSettings& settings,
   double projected[3], double normal[3])
 {
   const double h = settings.SupportRadius;
-  const APSSFitResult fit = APSSFit(x, surfaceAt(x), surfaceNormals, h);
+  const APSSFitResult fit = APSSFit(x, surfaceAt(x), surface, h);
   double moved[3];
   if (fit.Shape == APSSShape::Sphere)
   {
@@ -166,7 +166,7 @@ bool SphereStep(const double x[3], const double tangent[3], double length, doubl
     return false;
   }
   APSSFitResult last = fit;
-  return APSSProject(moved, surfaceNormals, surfaceAt, h, settings.NumberOfProjections, 0.0,
+  return APSSProject(moved, surface, surfaceAt, h, settings.NumberOfProjections, 0.0,
            projected, &last) &&
     last.GetNormal(projected, normal);
 }
@@ -179,16 +179,16 @@ bool SphereStep(const double x[3], const double tangent[3], double length, doubl
  * (at least those closer than the WLOP cut-off; the particle itself may be among them).
  * The APSS the particle moves along is the one of the oriented points that
  * `surfaceAt(const double y[3])` lists near y (at least those closer than SupportRadius; indices
- * into the unit `surfaceNormals`, as APSSFit takes them): the caller passes the particles as
- * they were before its first step, so that the surface stays put while the particles move on it
- * (fitted to the moving particles instead, it drifts like an iterated smoothing: on a two-view
- * scan of the two-legged shape the median distance of the particles to the true surface grew
- * from 0.012 % to 0.14 % of the diagonal in 40 steps).
+ * into `surface`, its normals and confidences, as APSSFit takes them): the caller passes the
+ * particles as they were before its first step, so that the surface stays put while the
+ * particles move on it (fitted to the moving particles instead, it drifts like an iterated
+ * smoothing: on a two-view scan of the two-legged shape the median distance of the particles to
+ * the true surface grew from 0.012 % to 0.14 % of the diagonal in 40 steps).
  * Writes the new position and unit normal (the old ones unless the outcome is Moved).
  */
 template<typename Particles, typename SurfaceAt>
 RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const double* normals,
-  const double* density, const Particles& neighbors, const double* surfaceNormals,
+  const double* density, const Particles& neighbors, const APSSPoints& surface,
   SurfaceAt&& surfaceAt, const RepulsionSettings& settings, double result[3],
   double resultNormal[3])
 {
@@ -220,7 +220,7 @@ RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const
   double projected[3];
   double normal[3];
   if (settings.Surface == RepulsionSurface::Quadric &&
-    APSSQuadricFit(x, surfaceAt(x), surfaceNormals, h)
+    APSSQuadricFit(x, surfaceAt(x), surface, h)
       .IsAnisotropic(h, RepulsionAnisotropyRatio, RepulsionAnisotropyBend))
   {
     // The plane's step (the same arc length as the sphere's rotation, to first order), then the
@@ -231,13 +231,13 @@ RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const
       moved[c] = x[c] + step * tangent[c];
     }
     if (!APSSQuadricProject(
-          moved, surfaceNormals, surfaceAt, h, settings.NumberOfProjections, projected, normal))
+          moved, surface, surfaceAt, h, settings.NumberOfProjections, projected, normal))
     {
       return RepulsionOutcome::Degenerate;
     }
   }
   else if (!detail::SphereStep(
-             x, tangent, length, step, surfaceNormals, surfaceAt, settings, projected, normal))
+             x, tangent, length, step, surface, surfaceAt, settings, projected, normal))
   {
     return RepulsionOutcome::Degenerate;
   }

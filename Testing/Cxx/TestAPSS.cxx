@@ -466,6 +466,58 @@ TEST(APSS, ProjectionReportsFailureAndKeepsThePoint)
   EXPECT_EQ(z[2], 1.0);
 }
 
+TEST(APSS, ConfidenceWeighsThePoints)
+{
+  // Two interleaved parallel layers 0.2 apart, normals up. With equal weights the sphere's and
+  // the quadric's surfaces lie between them; with the upper layer's confidence 1e-6 a projection
+  // lands on the lower layer; scaling every confidence by one factor changes nothing.
+  OrientedPoints layers;
+  std::vector<double> confidence;
+  std::vector<double> scaled;
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  for (int i = -5; i <= 5; ++i)
+  {
+    for (int j = -5; j <= 5; ++j)
+    {
+      for (int layer = 0; layer < 2; ++layer)
+      {
+        const double p[3] = { 0.1 * i + 0.05 * layer, 0.1 * j + 0.05 * layer, 0.2 * layer };
+        layers.Add(p, up);
+        confidence.push_back(layer == 0 ? 1.0 : 1e-6);
+        scaled.push_back(0.01 * confidence.back());
+      }
+    }
+  }
+  const double x[3] = { 0.02, -0.03, 0.5 };
+  const double h = 1.0;
+  double y[3];
+  double normal[3];
+  ASSERT_TRUE(pcc::APSSProject(x, layers.Normals.data(), AllPoints(layers), h, 5, 0.0, y));
+  EXPECT_GT(y[2], 0.05);
+  EXPECT_LT(y[2], 0.15);
+  ASSERT_TRUE(pcc::APSSQuadricProject(x, layers.Normals.data(), AllPoints(layers), h, 3, y, normal));
+  EXPECT_GT(y[2], 0.05);
+  EXPECT_LT(y[2], 0.15);
+
+  const pcc::APSSPoints trusted(layers.Normals.data(), confidence.data());
+  const pcc::APSSPoints trustedScaled(layers.Normals.data(), scaled.data());
+  double z[3];
+  ASSERT_TRUE(pcc::APSSProject(x, trusted, AllPoints(layers), h, 5, 0.0, y));
+  ASSERT_TRUE(pcc::APSSProject(x, trustedScaled, AllPoints(layers), h, 5, 0.0, z));
+  EXPECT_NEAR(y[2], 0.0, 1e-5);
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(y[c], z[c], 1e-12);
+  }
+  ASSERT_TRUE(pcc::APSSQuadricProject(x, trusted, AllPoints(layers), h, 3, y, normal));
+  ASSERT_TRUE(pcc::APSSQuadricProject(x, trustedScaled, AllPoints(layers), h, 3, z, normal));
+  EXPECT_NEAR(y[2], 0.0, 1e-5);
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(y[c], z[c], 1e-12);
+  }
+}
+
 TEST(APSSQuadric, KeepsBothCurvaturesOfATube)
 {
   // Exact points and normals of a cylinder of radius 0.25 about the x axis, h = 0.2 (the

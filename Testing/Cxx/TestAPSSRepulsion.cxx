@@ -689,14 +689,28 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   // The filter's bucket walks and gathered surface neighbourhoods against the kernel over every
   // particle as candidates, two Jacobi iterations on the fixed incoming surface: the same
   // positions to rounding. ARC_LENGTH moves farther than the gather's margin (the fallback walk);
-  // the masks leave a minority movable (the densities of only their neighbours are computed).
+  // the masks leave a minority movable (the densities of only their neighbours are computed);
+  // a "Confidence" array reaches the fits in the order of the sorted surface.
   const auto check = [](vtkPolyData* cloud, double h, double lavg, int mode, bool masked,
-                       int fit = vtkAPSSRepulsion::SPHERE_FIT)
+                       int fit = vtkAPSSRepulsion::SPHERE_FIT, bool confident = false)
   {
     const vtkIdType n = cloud->GetNumberOfPoints();
     std::vector<unsigned char> movable(static_cast<std::size_t>(n), 1);
     vtkNew<vtkPolyData> input;
     input->ShallowCopy(cloud);
+    std::vector<double> confidence;
+    if (confident)
+    {
+      vtkNew<vtkDoubleArray> array;
+      array->SetName("Confidence");
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        pcc::CounterRandom random(43, 0, static_cast<std::uint64_t>(i));
+        confidence.push_back(std::exp(-10.0 * random.Uniform(0.0, 1.0)));
+        array->InsertNextValue(confidence.back());
+      }
+      input->GetPointData()->AddArray(array);
+    }
     if (masked)
     {
       vtkNew<vtkUnsignedCharArray> alive;
@@ -751,8 +765,8 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
         if (movable[i])
         {
           pcc::RepulsionStep(i, xyz.data(), normals.data(), density.data(), all.Of(xyz.data()),
-            surfaceNormals.data(), all.At(surface.data()), settings, &next[3 * i],
-            &nextNormals[3 * i]);
+            pcc::APSSPoints(surfaceNormals.data(), confident ? confidence.data() : nullptr),
+            all.At(surface.data()), settings, &next[3 * i], &nextNormals[3 * i]);
         }
       }
       xyz.swap(next);
@@ -796,6 +810,7 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   rough->SetPoints(noisy);
   check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false);
   check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::QUADRIC_FIT);
+  check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false, vtkAPSSRepulsion::SPHERE_FIT, true);
   const PlaneFrame frame;
   vtkSmartPointer<vtkPolyData> plane = PlaneWithHole(frame, 0.04, 0.3);
   check(plane, 0.15, 0.075, vtkAPSSRepulsion::AS_PRINTED, true);
@@ -804,6 +819,8 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   // sphere: they are isotropic).
   check(
     TubeWithBand(), 0.18, 0.09, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::QUADRIC_FIT);
+  check(TubeWithBand(), 0.18, 0.09, vtkAPSSRepulsion::AS_PRINTED, true,
+    vtkAPSSRepulsion::QUADRIC_FIT, true);
 }
 
 // A tube of radius 0.25 (the trefoil's) with h near its radius, and a band cut across it: the
@@ -958,6 +975,18 @@ TEST(APSSRepulsion, BadInputGivesErrorAndEmptyOutput)
   alive->Fill(1);
   shortMask->GetPointData()->AddArray(alive);
   check(shortMask, "short Alive array");
+
+  for (const double value : { 0.0, 1.5, std::numeric_limits<double>::quiet_NaN() })
+  {
+    vtkSmartPointer<vtkPolyData> badConfidence = SphereWithCapHole(300, 40.0 * Degree);
+    vtkNew<vtkDoubleArray> confidence;
+    confidence->SetName("Confidence");
+    confidence->SetNumberOfValues(badConfidence->GetNumberOfPoints());
+    confidence->Fill(0.5);
+    confidence->SetValue(7, value);
+    badConfidence->GetPointData()->AddArray(confidence);
+    check(badConfidence, "a Confidence of 0, above 1 or NaN");
+  }
 
   vtkSmartPointer<vtkPolyData> twoComponents = SphereWithCapHole(300, 40.0 * Degree);
   vtkNew<vtkDoubleArray> flat;

@@ -112,7 +112,8 @@ vtkIdType CountInBox(vtkPolyData* pd, const std::array<double, 6>& box)
 // 100 %, hole fill 100 %, NN CV 0.152, no point in the gap between the legs. With the quadric
 // repulsion where the particles' surface is anisotropic (the legs are tubes): accuracy mean
 // 0.028 %, residue 0.0002 %, completeness 100 %, hole fill 100 %, NN CV 0.153; the same with
-// two projections a repulsion step (NN CV 0.154).
+// two projections a repulsion step (NN CV 0.154); with the fits weighted by the distance to the
+// scan (ConfidenceScale) accuracy mean 0.025 %, NN CV 0.153, the rest the same.
 TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.02);
@@ -189,7 +190,11 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // accuracy mean 0.071 %, completeness(1 %) 97.2 %, hole fill 86.7 %, NN CV 0.160: every target
 // but the residue (<= 0.1 %) is met and asserted; the residue is guarded at its level. With two
 // projections a repulsion step: 7 passes, residue 0.46 %, accuracy mean 0.073 %, completeness
-// 97.4 %, hole fill 87.2 %, NN CV 0.170 (the residue's source: docs/ALGORITHM.md).
+// 97.4 %, hole fill 87.2 %, NN CV 0.170 (the residue's source: docs/ALGORITHM.md). With the fits
+// weighted by the distance to the scan (so the fronts no longer extrapolate from the fronts of
+// earlier passes): 6 passes, residue 0.29 %, accuracy mean 0.052 %, completeness 97.3 %, hole
+// fill 87.3 %, NN CV 0.172. The residue depends on the seed (0.29 / 0.36 / 0.48 % for seeds
+// 3 / 5 / 7; 0.46 / 0.81 / 0.85 % before the weights): its guard has a margin for that.
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -209,7 +214,7 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
             << consolidation->GetComputedSupportRadius() << "\n";
   EXPECT_LT(q->GetAccuracyMedian(), 0.001);
   EXPECT_LE(q->GetAccuracyMean(), 0.001);
-  EXPECT_LT(q->GetOutlierResidue(), 0.006);
+  EXPECT_LT(q->GetOutlierResidue(), 0.004);
   EXPECT_GE(q->GetCompleteness(1), 0.97);
   EXPECT_GE(q->GetHoleFill(), 0.8);
   EXPECT_LE(q->GetUniformityCV(), 0.2);
@@ -220,7 +225,8 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 // Measured (seed 3, 2 passes): accuracy mean 0.024 % of the diagonal, residue 0.046 %,
 // completeness(1 %) 99.99 %, hole fill 99.6 % (3 % of the surface missed), NN CV 0.159; with the
 // quadric repulsion 0.024 %, 0.051 %, 99.97 %, 99.2 %, 0.155; with two projections a repulsion
-// step 0.023 %, 0.007 %, 100 %, 100 %, 0.156. The targets are asserted.
+// step 0.023 %, 0.007 %, 100 %, 100 %, 0.156; with the fits weighted by the distance to the scan
+// 0.022 %, 0.018 %, 100 %, 100 %, 0.155. The targets are asserted.
 TEST(IterativeConsolidation, FourViewScanWithNearOutliersIsCleaned)
 {
   const Scan scan = MakeScan("twolegs", 200000, 0.0, 0.2, 4);
