@@ -19,10 +19,12 @@
  * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion,
  *    QUADRIC_FIT, two projections a step), which extrapolates the surface into the regions the
  *    scanner missed, no farther than ReachFactor x h from a scanned point (a particle carried
- *    farther stays where it was);
+ *    farther stays where it was); its fits weigh each particle by its "Confidence",
+ *    exp(-(d / (h/5))^2) with d its distance to the scan, so that a front extrapolates from the
+ *    scanned surface rather than from the fronts of earlier passes;
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
  * 6. merge: every up-sampled point within ReachFactor x h of a scanned point and with no point of
- *    P within L_pnt/2 joins P
+ *    P within h/3 (the paper's L_pnt/2 is always smaller: docs/ALGORITHM.md) joins P
  *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
  * It stops when a pass merges nothing or fewer than StopFraction x |particles| points, or after
  * MaximumNumberOfIterations passes; it warns when the last pass still merged that many (a front
