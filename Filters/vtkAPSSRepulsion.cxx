@@ -126,18 +126,20 @@ int vtkAPSSRepulsion::RequestData(
       return 1;
     }
   }
-  if (confidenceArray)
+  if (confidenceArray && confidenceArray->GetNumberOfComponents() != 1)
   {
-    for (vtkIdType i = 0; i < n; ++i)
+    vtkErrorMacro("The array \"Confidence\" must have 1 component (got "
+      << confidenceArray->GetNumberOfComponents() << ").");
+    return 1;
+  }
+  for (vtkIdType i = 0; confidenceArray && i < n; ++i)
+  {
+    const double value = confidenceArray->GetComponent(i, 0);
+    if (!(value > 0.0 && value <= 1.0))
     {
-      const double value = confidenceArray->GetComponent(i, 0);
-      if (confidenceArray->GetNumberOfComponents() != 1 || !(value > 0.0 && value <= 1.0))
-      {
-        vtkErrorMacro("The array \"Confidence\" must have 1 component with values in (0, 1] (got "
-          << confidenceArray->GetNumberOfComponents() << " components, value " << value
-          << " at particle " << i << ").");
-        return 1;
-      }
+      vtkErrorMacro("The array \"Confidence\" must hold values in (0, 1] (got "
+        << value << " at particle " << i << ").");
+      return 1;
     }
   }
   std::vector<double> particles = vtkPointCloudUtilities::GetCoordinates(input->GetPoints());

@@ -260,8 +260,8 @@ inline APSSFitResult DegenerateFit(APSSDegeneracy why, int numberOfPoints, const
  * the WLOP kernels take them: pcc::Neighbors over an id list, or a bucket walk of
  * Kernels/BucketedPoints.h), with the unit normal of candidate `index` at points.Normals +
  * 3 index. Weighted by APSSWeight with support radius h > 0, times the point's confidence:
- * candidates at h or farther get no weight, so a list may hold far points. See the file comment for the formulas, the plane case and the
- * degenerate cases.
+ * candidates at h or farther get no weight, so a list may hold far points. See the file comment
+ * for the formulas, the plane case and the degenerate cases.
  */
 template<typename Candidates>
 APSSFitResult APSSFit(

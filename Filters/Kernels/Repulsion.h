@@ -166,8 +166,8 @@ bool SphereStep(const double x[3], const double tangent[3], double length, doubl
     return false;
   }
   APSSFitResult last = fit;
-  return APSSProject(moved, surface, surfaceAt, h, settings.NumberOfProjections, 0.0,
-           projected, &last) &&
+  return APSSProject(
+           moved, surface, surfaceAt, h, settings.NumberOfProjections, 0.0, projected, &last) &&
     last.GetNormal(projected, normal);
 }
 } // namespace detail

@@ -495,7 +495,8 @@ TEST(APSS, ConfidenceWeighsThePoints)
   ASSERT_TRUE(pcc::APSSProject(x, layers.Normals.data(), AllPoints(layers), h, 5, 0.0, y));
   EXPECT_GT(y[2], 0.05);
   EXPECT_LT(y[2], 0.15);
-  ASSERT_TRUE(pcc::APSSQuadricProject(x, layers.Normals.data(), AllPoints(layers), h, 3, y, normal));
+  ASSERT_TRUE(
+    pcc::APSSQuadricProject(x, layers.Normals.data(), AllPoints(layers), h, 3, y, normal));
   EXPECT_GT(y[2], 0.05);
   EXPECT_LT(y[2], 0.15);
 

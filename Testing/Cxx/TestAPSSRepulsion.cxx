@@ -987,6 +987,14 @@ TEST(APSSRepulsion, BadInputGivesErrorAndEmptyOutput)
     badConfidence->GetPointData()->AddArray(confidence);
     check(badConfidence, "a Confidence of 0, above 1 or NaN");
   }
+  vtkSmartPointer<vtkPolyData> twoConfidences = SphereWithCapHole(300, 40.0 * Degree);
+  vtkNew<vtkDoubleArray> pairs;
+  pairs->SetName("Confidence");
+  pairs->SetNumberOfComponents(2);
+  pairs->SetNumberOfTuples(twoConfidences->GetNumberOfPoints());
+  pairs->Fill(0.5);
+  twoConfidences->GetPointData()->AddArray(pairs);
+  check(twoConfidences, "a Confidence with 2 components");
 
   vtkSmartPointer<vtkPolyData> twoComponents = SphereWithCapHole(300, 40.0 * Degree);
   vtkNew<vtkDoubleArray> flat;
