@@ -8,7 +8,8 @@
         (APSS) of the incoming particles. Particles on the border of a hole have neighbours on one side
         only and move into the hole along the extrapolated surface; interior ones barely move.
         Input: particles with consistently oriented unit normals (e.g. from Oriented Normal
-        Estimation), optionally Alive (0 = keep) and Frozen (nonzero = keep) arrays. Output: the
+        Estimation), optionally Alive (0 = keep), Frozen (nonzero = keep) and Confidence (in (0, 1]:
+        the particle's weight in the surface fits) arrays. Output: the
         particles, moved, with new Normals and vertex cells. One call extends the surface by at most
         about h; Iterative Consolidation alternates it with up-sampling.
       </Documentation>
