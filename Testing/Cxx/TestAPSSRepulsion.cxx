@@ -976,35 +976,29 @@ TEST(APSSRepulsion, BadInputGivesErrorAndEmptyOutput)
   shortMask->GetPointData()->AddArray(alive);
   check(shortMask, "short Alive array");
 
+  // The cap-hole sphere with a double array `name` of `components` components, all `value`
+  // (replacing an array of that name).
+  const auto withArray = [](const char* name, int components, double value)
+  {
+    vtkSmartPointer<vtkPolyData> particles = SphereWithCapHole(300, 40.0 * Degree);
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(particles->GetNumberOfPoints());
+    array->Fill(value);
+    particles->GetPointData()->RemoveArray(name);
+    particles->GetPointData()->AddArray(array);
+    return particles;
+  };
   for (const double value : { 0.0, 1.5, std::numeric_limits<double>::quiet_NaN() })
   {
-    vtkSmartPointer<vtkPolyData> badConfidence = SphereWithCapHole(300, 40.0 * Degree);
-    vtkNew<vtkDoubleArray> confidence;
-    confidence->SetName("Confidence");
-    confidence->SetNumberOfValues(badConfidence->GetNumberOfPoints());
-    confidence->Fill(0.5);
-    confidence->SetValue(7, value);
-    badConfidence->GetPointData()->AddArray(confidence);
+    vtkSmartPointer<vtkPolyData> badConfidence = withArray("Confidence", 1, 0.5);
+    vtkDoubleArray::SafeDownCast(badConfidence->GetPointData()->GetArray("Confidence"))
+      ->SetValue(7, value);
     check(badConfidence, "a Confidence of 0, above 1 or NaN");
   }
-  vtkSmartPointer<vtkPolyData> twoConfidences = SphereWithCapHole(300, 40.0 * Degree);
-  vtkNew<vtkDoubleArray> pairs;
-  pairs->SetName("Confidence");
-  pairs->SetNumberOfComponents(2);
-  pairs->SetNumberOfTuples(twoConfidences->GetNumberOfPoints());
-  pairs->Fill(0.5);
-  twoConfidences->GetPointData()->AddArray(pairs);
-  check(twoConfidences, "a Confidence with 2 components");
-
-  vtkSmartPointer<vtkPolyData> twoComponents = SphereWithCapHole(300, 40.0 * Degree);
-  vtkNew<vtkDoubleArray> flat;
-  flat->SetName("Normals");
-  flat->SetNumberOfComponents(2);
-  flat->SetNumberOfTuples(twoComponents->GetNumberOfPoints());
-  flat->Fill(1.0);
-  twoComponents->GetPointData()->RemoveArray("Normals");
-  twoComponents->GetPointData()->AddArray(flat);
-  check(twoComponents, "normals with 2 components");
+  check(withArray("Confidence", 2, 0.5), "a Confidence with 2 components");
+  check(withArray("Normals", 2, 1.0), "normals with 2 components");
 
   // And a good input afterwards works again.
   repulsion->SetInputData(good);
