@@ -1,5 +1,6 @@
 #include "vtkPointCloudUtilities.h"
 
+#include "vtkBoundingBox.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -337,18 +338,24 @@ double vtkPointCloudUtilities::ComputeAverageSpacing(std::vector<double>& xyz, i
   return pcc::Mean(spacing);
 }
 
-pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(std::vector<double>& xyz, double size)
+pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
+  const std::vector<double>& xyz, double size)
 {
   pcc::BucketedPoints grid;
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
   if (n == 0)
   {
-    // The locator reports an error on an empty set; the default grid is one empty bucket.
     return grid;
   }
-  vtkSmartPointer<vtkPolyData> set = WrapCoordinates(xyz);
-  double bounds[6];
-  set->GetBounds(bounds);
+  double bounds[6] = { xyz[0], xyz[0], xyz[1], xyz[1], xyz[2], xyz[2] };
+  for (vtkIdType i = 1; i < n; ++i)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      bounds[2 * axis] = std::min(bounds[2 * axis], xyz[3 * i + axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], xyz[3 * i + axis]);
+    }
+  }
   double divisions[3];
   double total = 1.0;
   for (int axis = 0; axis < 3; ++axis)
@@ -359,69 +366,57 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(std::vector<double>& xy
   }
   const double cap = 4.0 * std::max<double>(static_cast<double>(n), 1000.0);
   const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
-  int requested[3];
+  // vtkStaticPointLocator's grid with fixed divisions (the rule the kernels' walks assume, and
+  // the one the filters used when this copied a locator's buckets out, 8 % of a consolidation's
+  // time in 320 rebuilds of the repulsion's grid): the bounds inflated to a nonzero volume
+  // (vtkBoundingBox::Inflate), buckets of bounds / divisions, bucket = int((x - low) / spacing)
+  // clamped per axis.
+  vtkBoundingBox box(bounds);
+  box.Inflate();
+  box.GetBounds(bounds);
   for (int axis = 0; axis < 3; ++axis)
   {
-    requested[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
+    grid.Divisions[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
+    const double spacing = (bounds[2 * axis + 1] - bounds[2 * axis]) / grid.Divisions[axis];
+    grid.Origin[axis] = bounds[2 * axis];
+    grid.InverseSpacing[axis] = 1.0 / spacing;
   }
-  // Its threaded build: points binned in parallel, then one sort of (bucket, id) pairs.
-  vtkNew<BuildOnceLocator> locator;
-  locator->SetDataSet(set);
-  locator->AutomaticOff();
-  locator->SetDivisions(requested);
-  locator->BuildLocator();
-
-  // The locator's own rule (bucket = int((x - bounds low) / spacing), clamped), read back rather
-  // than recomputed: it inflates the bounds on a flat axis.
-  locator->GetDivisions(grid.Divisions);
-  const double* origin = locator->GetBounds();
-  const double* spacing = locator->GetSpacing();
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    grid.Origin[axis] = origin[2 * axis];
-    grid.InverseSpacing[axis] = spacing[axis] > 0.0 ? 1.0 / spacing[axis] : 0.0;
-  }
-  // VTK 9.2 has no bulk accessor for the buckets' offsets or ids, only these two per-bucket
-  // calls (each without the up-to-date check: the locator builds once, see NewLocator): both
-  // loops are threaded, and the empty buckets (most of them: a surface in a 3D grid) cost one
-  // count each.
-  const vtkIdType buckets =
-    static_cast<vtkIdType>(grid.Divisions[0]) * grid.Divisions[1] * grid.Divisions[2];
-  grid.Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
-  vtkSMPTools::For(0, buckets,
+  const std::int64_t row = grid.Divisions[0];
+  const std::int64_t slab = row * grid.Divisions[1];
+  std::vector<std::int64_t> bucket(static_cast<std::size_t>(n));
+  vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType b = begin; b < end; ++b)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        grid.Offsets[b + 1] = locator->GetNumberOfPointsInBucket(b);
+        std::int64_t index[3];
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const int cell =
+            static_cast<int>((xyz[3 * i + axis] - grid.Origin[axis]) * grid.InverseSpacing[axis]);
+          index[axis] = std::min(std::max(cell, 0), grid.Divisions[axis] - 1);
+        }
+        bucket[i] = index[0] + index[1] * row + index[2] * slab;
       }
     });
+  // A counting sort: the points of a bucket in increasing id, so the sorted index of a point is a
+  // function of the data only, for any thread count, and a walk visits the points within a ball
+  // in increasing sorted index.
+  grid.Offsets.assign(static_cast<std::size_t>(slab * grid.Divisions[2]) + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    ++grid.Offsets[bucket[i] + 1];
+  }
   std::partial_sum(grid.Offsets.begin(), grid.Offsets.end(), grid.Offsets.begin());
   grid.Ids.resize(static_cast<std::size_t>(n));
   grid.Coordinates.resize(3 * static_cast<std::size_t>(n));
-  vtkSMPThreadLocalObject<vtkIdList> localIds;
-  vtkSMPTools::For(0, buckets,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      vtkIdList* ids = localIds.Local();
-      for (vtkIdType b = begin; b < end; ++b)
-      {
-        const std::int64_t first = grid.Offsets[b];
-        const std::int64_t count = grid.Offsets[b + 1] - first;
-        if (count == 0)
-        {
-          continue;
-        }
-        locator->GetBucketIds(b, ids);
-        vtkIdType* bucket = ids->GetPointer(0);
-        std::sort(bucket, bucket + count);
-        for (std::int64_t m = 0; m < count; ++m)
-        {
-          grid.Ids[first + m] = bucket[m];
-          std::copy_n(&xyz[3 * bucket[m]], 3, &grid.Coordinates[3 * (first + m)]);
-        }
-      }
-    });
+  std::vector<std::int64_t> next(grid.Offsets.begin(), grid.Offsets.end() - 1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const std::int64_t s = next[bucket[i]]++;
+    grid.Ids[s] = i;
+    std::copy_n(&xyz[3 * i], 3, &grid.Coordinates[3 * s]);
+  }
   return grid;
 }
 

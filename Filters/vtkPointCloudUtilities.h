@@ -135,16 +135,15 @@ public:
   static double ComputeAverageSpacing(std::vector<double>& xyz, int k);
 
   /**
-   * The points `xyz` (xyz triples; wrapped, not copied, while the locator is built) sorted by
-   * the buckets of a vtkStaticPointLocator built on them, for the kernels' bucket walks
-   * (Kernels/BucketedPoints.h): the binning is the locator's, this only copies its buckets out.
-   * Buckets of about `size` per axis (one on a flat axis or when size <= 0), at most 4 per point
-   * (per 1000 points for small sets): the grid is coarsened evenly beyond. Ids are sorted within
-   * each bucket, since the locator's sort does not keep the input order there: the sorted index
-   * of a point is then a function of the data only, for any thread count, and a walk visits the
-   * points within a ball in increasing sorted index. No points: one empty bucket.
+   * The points `xyz` (xyz triples) sorted by the buckets of a uniform grid, for the kernels'
+   * bucket walks (Kernels/BucketedPoints.h). The grid is the one vtkStaticPointLocator builds
+   * with fixed divisions: buckets of about `size` per axis (one on a flat axis or when size <= 0),
+   * at most 4 per point (per 1000 points for small sets; the grid is coarsened evenly beyond),
+   * over the points' bounds inflated to a nonzero volume. Ids are sorted within each bucket: the
+   * sorted index of a point is a function of the data only, for any thread count, and a walk
+   * visits the points within a ball in increasing sorted index. No points: one empty bucket.
    */
-  static pcc::BucketedPoints BucketPoints(std::vector<double>& xyz, double size);
+  static pcc::BucketedPoints BucketPoints(const std::vector<double>& xyz, double size);
 #endif
 
   /**
