@@ -410,13 +410,16 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
   std::partial_sum(grid.Offsets.begin(), grid.Offsets.end(), grid.Offsets.begin());
   grid.Ids.resize(static_cast<std::size_t>(n));
   grid.Coordinates.resize(3 * static_cast<std::size_t>(n));
-  std::vector<std::int64_t> next(grid.Offsets.begin(), grid.Offsets.end() - 1);
+  // Each point goes to the first free place of its bucket, Offsets[b] counting up to the start of
+  // bucket b + 1; then the offsets move up by one bucket.
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const std::int64_t s = next[bucket[i]]++;
+    const std::int64_t s = grid.Offsets[bucket[i]]++;
     grid.Ids[s] = i;
     std::copy_n(&xyz[3 * i], 3, &grid.Coordinates[3 * s]);
   }
+  std::copy_backward(grid.Offsets.begin(), grid.Offsets.end() - 1, grid.Offsets.end());
+  grid.Offsets[0] = 0;
   return grid;
 }
 
