@@ -562,11 +562,13 @@ APSSQuadricFitResult APSSQuadricFit(
   n.cwiseAbs().minCoeff(&smallest);
   const Eigen::Vector3d a = n.cross(Eigen::Vector3d::Unit(smallest)).normalized();
   const Eigen::Vector3d b = n.cross(a);
-  // The normal equations' lower triangle (all LDLT reads), summed by hand: the outer products
-  // of the three equations' rows as Eigen expressions cost 108 products per point (7 % of a
-  // whole consolidation's time, the fit a third of it); here 21 for the height and 12 for the
-  // slopes (their rows have three nonzeros each).
-  double lower[6][6] = {};
+  // The normal equations summed by hand. The height's row is the monomials (1, u, v, u^2, uv,
+  // v^2), so its outer product holds only the 15 monomials of degree <= 4 (w u^i v^j in
+  // `height`); the slopes' rows (0, 1, 0, 2u, v, 0) and (0, 0, 1, 0, u, 2v) add w times those of
+  // degree <= 2 (`slope`). 21 sums a point instead of 33 for the 21 + 12 entries of the lower
+  // triangle, and 108 for the three outer products as Eigen expressions.
+  double height[15] = {};
+  double slope[6] = {};
   double rhs[6] = {};
   // The frame's axes in units of h: |u|, |v| < 1, so the equations stay well conditioned.
   const Eigen::Vector3d as = a / h;
@@ -581,45 +583,53 @@ APSSQuadricFitResult APSSQuadricFit(
       {
         const double u = y.dot(as);
         const double v = y.dot(bs);
-        const double phi[6] = { 1.0, u, v, u * u, u * v, v * v };
-        const double wz = w * y.dot(ns);
-        for (int i = 0; i < 6; ++i)
+        // w u^i v^j, by degree: 1; u v; uu uv vv; uuu uuv uvv vvv; uuuu uuuv uuvv uvvv vvvv.
+        const double wu = w * u, wv = w * v;
+        const double wuu = wu * u, wuv = wu * v, wvv = wv * v;
+        const double wuuu = wuu * u, wuuv = wuu * v, wuvv = wuv * v, wvvv = wvv * v;
+        const double terms[15] = { w, wu, wv, wuu, wuv, wvv, wuuu, wuuv, wuvv, wvvv, wuuu * u,
+          wuuu * v, wuuv * v, wuvv * v, wvvv * v };
+        for (int t = 0; t < 15; ++t)
         {
-          const double wp = w * phi[i];
-          for (int j = 0; j <= i; ++j)
-          {
-            lower[i][j] += wp * phi[j];
-          }
-          rhs[i] += wz * phi[i];
+          height[t] += terms[t];
         }
-        // The point's normal gives the slopes there: dz/du = -m.a / m.n on the row
-        // (0, 1, 0, 2u, v, 0), dz/dv = -m.b / m.n on the row (0, 0, 1, 0, u, 2v).
+        const double z = y.dot(ns);
+        for (int t = 0; t < 6; ++t)
+        {
+          rhs[t] += z * terms[t];
+        }
+        // The point's normal gives the slopes there: dz/du = -m.a / m.n, dz/dv = -m.b / m.n.
         const double* mk = points.Normals + 3 * k;
         const Eigen::Vector3d m(mk[0], mk[1], mk[2]);
         const double mn = m.dot(n);
         if (mn > APSSQuadricSlopeCosine)
         {
-          const double wa = -w * m.dot(a) / mn;
-          const double wb = -w * m.dot(b) / mn;
-          lower[1][1] += w;
-          lower[3][1] += 2.0 * w * u;
-          lower[4][1] += w * v;
-          lower[3][3] += 4.0 * w * u * u;
-          lower[4][3] += 2.0 * w * u * v;
-          lower[4][4] += w * (u * u + v * v);
-          lower[2][2] += w;
-          lower[4][2] += w * u;
-          lower[5][2] += 2.0 * w * v;
-          lower[5][4] += 2.0 * w * u * v;
-          lower[5][5] += 4.0 * w * v * v;
-          rhs[1] += wa;
-          rhs[2] += wb;
-          rhs[3] += 2.0 * wa * u;
-          rhs[4] += wa * v + wb * u;
-          rhs[5] += 2.0 * wb * v;
+          for (int t = 0; t < 6; ++t)
+          {
+            slope[t] += terms[t];
+          }
+          const double ga = -m.dot(a) / mn;
+          const double gb = -m.dot(b) / mn;
+          rhs[1] += w * ga;
+          rhs[2] += w * gb;
+          rhs[3] += 2.0 * wu * ga;
+          rhs[4] += wv * ga + wu * gb;
+          rhs[5] += 2.0 * wv * gb;
         }
       }
     });
+  // Height monomials: 0 1, 1 u, 2 v, 3 uu, 4 uv, 5 vv, 6 uuu, 7 uuv, 8 uvv, 9 vvv, 10 uuuu,
+  // 11 uuuv, 12 uuvv, 13 uvvv, 14 vvvv; slope monomials 0-5 likewise.
+  const double* hm = height;
+  const double* sm = slope;
+  const double lower[6][6] = {
+    { hm[0] },
+    { hm[1], hm[3] + sm[0] },
+    { hm[2], hm[4], hm[5] + sm[0] },
+    { hm[3], hm[6] + 2.0 * sm[1], hm[7], hm[10] + 4.0 * sm[3] },
+    { hm[4], hm[7] + sm[2], hm[8] + sm[1], hm[11] + 2.0 * sm[4], hm[12] + sm[3] + sm[5] },
+    { hm[5], hm[8], hm[9] + 2.0 * sm[2], hm[12], hm[13] + 2.0 * sm[4], hm[14] + 4.0 * sm[5] },
+  };
   Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
   for (int i = 0; i < 6; ++i)
   {
