@@ -860,9 +860,12 @@ int main(int argc, char** argv)
 #if defined(__GLIBC__)
   // glibc raises its mmap threshold to the size of every large block freed (up to 32 MiB), so
   // after the first stage the filters' arrays of 1-30 MB come from the heap, which keeps their
-  // pages when they are freed. A fixed threshold maps them and gives them back. `consolidate
-  // run` on 200k points: peak resident memory 192 -> 171 MB, CPU time unchanged.
-  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+  // pages when they are freed. A fixed threshold maps the largest and gives them back. Not
+  // lower: a mapped block is zeroed page by page at its first touch, and two threads faulting
+  // pages in wait on each other. `consolidate run` on 200k points, peak resident memory and
+  // seconds at 2 threads: glibc's default 190-200 MB, 9.5 s; 16 MiB 186-189 MB, 9.5 s; 4 MiB
+  // 175 MB, 10.3 s.
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
 #endif
   MessageCapture::Install();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
