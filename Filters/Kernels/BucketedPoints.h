@@ -144,8 +144,11 @@ struct BucketedPoints
       }
       radius *= 2.0;
     }
-    std::partial_sort(nearest.begin(), nearest.begin() + count, nearest.end());
+    // The pairs are distinct (ids are), so the first `count` in order are unique. A selection
+    // and a sort of those: partial_sort's heap was a tenth of the up-sampling's time.
+    std::nth_element(nearest.begin(), nearest.begin() + (count - 1), nearest.end());
     nearest.resize(count);
+    std::sort(nearest.begin(), nearest.end());
   }
 
   /// The bucket index of coordinate x on `axis`, after moving x by a millionth of a bucket in
