@@ -49,8 +49,8 @@
  * (too few neighbours, collinear neighbours) stays where it is; the count is reported.
  *
  * @warning Every pass is threaded with vtkSMPTools and writes its results by index; sums run in
- * the neighbour order of vtkStaticPointLocator, which depends only on the points. The output is
- * the same bit for bit for any number of threads.
+ * the bucket order of vtkPointCloudUtilities::BucketPoints, which depends only on the points. The
+ * output is the same bit for bit for any number of threads.
  *
  * @sa vtkWLOPFilter vtkOrientedNormalEstimation
  */

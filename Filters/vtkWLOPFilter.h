@@ -34,9 +34,8 @@
  * output.
  *
  * @warning Every pass is threaded with vtkSMPTools and writes its results by index; sums run in
- * the neighbour order of vtkStaticPointLocator, which depends only on the points (its bucket sort
- * is std::sort with the STDThread and Sequential backends). The output is the same bit for bit
- * for any number of threads.
+ * the bucket order of vtkPointCloudUtilities::BucketPoints, which depends only on the points. The
+ * output is the same bit for bit for any number of threads.
  *
  * @sa vtkMeanShiftOutlierRemoval vtkConsolidationSelection vtkPointCloudQuality
  */

@@ -1,6 +1,6 @@
 // Points sorted by the buckets of a uniform grid, so that the candidates of a radius query are a
-// few runs of contiguous coordinates. Header-only, no VTK: the filters fill it from the buckets of
-// a vtkStaticPointLocator (vtkPointCloudUtilities::BucketPoints; the binning is VTK's), and the
+// few runs of contiguous coordinates. Header-only, no VTK: the filters fill it with
+// vtkPointCloudUtilities::BucketPoints (the grid rule of vtkStaticPointLocator), and the
 // kernels (WLOP, APSS, the repulsion, the up-sampling's and the selection's neighbour searches)
 // walk it instead of an id list. Why: on the 200k-point scans a radius query of WLOP returns
 // about a thousand points, and copying their ids into a list and then reading scattered
@@ -9,10 +9,10 @@
 //
 // Bucket b = i + j Divisions[0] + k Divisions[0] Divisions[1] holds the sorted points
 // [Offsets[b], Offsets[b + 1]); a coordinate falls in bucket index
-// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, the locator's own rule, so
+// clamp(int((x - Origin) InverseSpacing), 0, Divisions - 1) per axis, the binning's rule, so
 // a point within r of x lies in a bucket between those of x - r and x + r on every axis (the box
-// is widened by a millionth of a bucket so that a different rounding of the same rule in the
-// locator cannot drop a point that lies exactly on a bucket face).
+// is widened by a millionth of a bucket, so that a point on a bucket face is never lost to the
+// rounding of x +- r).
 #ifndef pcc_BucketedPoints_h
 #define pcc_BucketedPoints_h
 
