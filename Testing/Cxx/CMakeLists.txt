@@ -20,6 +20,7 @@ set(pcc_tests
   TestPNTriangle
   TestPointCloudIO
   TestPointCloudQuality
+  TestPointCloudUtilities
   TestPointTriangleDistance
   TestSampleShapeSource
   TestStatistics

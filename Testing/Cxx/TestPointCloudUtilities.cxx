@@ -1,0 +1,163 @@
+// vtkPointCloudUtilities::BucketPoints: its grid is the one vtkStaticPointLocator builds with the
+// same fixed divisions (the bucket walks of Kernels/BucketedPoints.h and the sums' order rest on
+// it), on point sets whose bounds are flat, degenerate or far from the origin; the ids are
+// sorted within a bucket, the coordinates follow them, and the grid is coarsened beyond 4
+// buckets a point.
+#include "vtkPointCloudUtilities.h"
+
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+
+#include "Kernels/BucketedPoints.h"
+#include "Kernels/Random.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+// `n` points uniform in the box [low, high] (a flat axis where low = high), seed `seed`.
+std::vector<double> Box(int n, const double low[3], const double high[3], std::uint64_t seed)
+{
+  std::vector<double> xyz;
+  for (int i = 0; i < n; ++i)
+  {
+    pcc::CounterRandom random(seed, 0, static_cast<std::uint64_t>(i));
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      xyz.push_back(random.Uniform(low[axis], high[axis]));
+    }
+  }
+  return xyz;
+}
+
+// Every bucket of `grid` holds, in increasing order, the ids that a vtkStaticPointLocator with
+// the grid's divisions puts there, and the grid's origin and spacing are the locator's.
+void ExpectLocatorBuckets(const pcc::BucketedPoints& grid, std::vector<double> xyz)
+{
+  const std::int64_t n = static_cast<std::int64_t>(xyz.size() / 3);
+  ASSERT_EQ(grid.Ids.size(), static_cast<std::size_t>(n));
+  ASSERT_EQ(grid.Coordinates.size(), xyz.size());
+  vtkSmartPointer<vtkPolyData> set = vtkPointCloudUtilities::WrapCoordinates(xyz);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(set);
+  locator->AutomaticOff();
+  locator->SetDivisions(grid.Divisions[0], grid.Divisions[1], grid.Divisions[2]);
+  locator->BuildLocator();
+  int divisions[3];
+  locator->GetDivisions(divisions);
+  double spacing[3];
+  locator->GetSpacing(spacing);
+  const double* bounds = locator->GetBounds();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    ASSERT_EQ(divisions[axis], grid.Divisions[axis]) << "axis " << axis;
+    EXPECT_EQ(grid.Origin[axis], bounds[2 * axis]) << "axis " << axis;
+    EXPECT_EQ(grid.InverseSpacing[axis], 1.0 / spacing[axis]) << "axis " << axis;
+  }
+  const std::int64_t buckets =
+    static_cast<std::int64_t>(divisions[0]) * divisions[1] * divisions[2];
+  ASSERT_EQ(grid.Offsets.size(), static_cast<std::size_t>(buckets) + 1);
+  EXPECT_EQ(grid.Offsets.front(), 0);
+  EXPECT_EQ(grid.Offsets.back(), n);
+  vtkNew<vtkIdList> ids;
+  int mismatched = 0;
+  for (std::int64_t b = 0; b < buckets; ++b)
+  {
+    locator->GetBucketIds(b, ids);
+    std::vector<std::int64_t> expected(
+      ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+    std::sort(expected.begin(), expected.end());
+    const std::vector<std::int64_t> got(
+      grid.Ids.begin() + grid.Offsets[b], grid.Ids.begin() + grid.Offsets[b + 1]);
+    mismatched += got != expected;
+  }
+  EXPECT_EQ(mismatched, 0) << "of " << buckets << " buckets";
+  for (std::int64_t s = 0; s < n; ++s)
+  {
+    const std::int64_t i = grid.Ids[s];
+    ASSERT_TRUE(std::equal(&xyz[3 * i], &xyz[3 * i] + 3, &grid.Coordinates[3 * s])) << s;
+  }
+}
+
+} // namespace
+
+TEST(PointCloudUtilities, BucketPointsHasTheLocatorsBuckets)
+{
+  const double low[3] = { -1.0, 2.0, 0.5 };
+  const double high[3] = { 3.0, 2.5, 4.0 };
+  const std::vector<double> xyz = Box(5000, low, high, 11);
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, 0.1);
+  // 40 x 5 x 35 buckets of 0.1: within the cap of 4 per point.
+  EXPECT_EQ(grid.Divisions[0], 40);
+  EXPECT_EQ(grid.Divisions[1], 5);
+  EXPECT_EQ(grid.Divisions[2], 35);
+  ExpectLocatorBuckets(grid, xyz);
+}
+
+TEST(PointCloudUtilities, BucketPointsOnFlatAndDegenerateSets)
+{
+  // A plane z = 1 (the locator inflates the flat axis), a line, one point repeated, and survey
+  // coordinates near 1e6 with duplicates.
+  const double planeLow[3] = { 0.0, 0.0, 1.0 };
+  const double planeHigh[3] = { 1.0, 2.0, 1.0 };
+  const double lineLow[3] = { 0.0, 5.0, 5.0 };
+  const double lineHigh[3] = { 10.0, 5.0, 5.0 };
+  const double farLow[3] = { 1e6, 2e6, 10.0 };
+  const double farHigh[3] = { 1e6 + 50.0, 2e6 + 30.0, 12.0 };
+  std::vector<double> far = Box(3000, farLow, farHigh, 13);
+  far.insert(far.end(), far.begin(), far.begin() + 300);
+  const std::vector<std::pair<std::string, std::vector<double>>> sets = {
+    { "plane", Box(2000, planeLow, planeHigh, 5) },
+    { "line", Box(500, lineLow, lineHigh, 7) },
+    { "one point", std::vector<double>(30, 0.25) },
+    { "far, duplicates", far },
+  };
+  for (const auto& set : sets)
+  {
+    SCOPED_TRACE(set.first);
+    for (double size : { 0.0, 0.05, 0.5 })
+    {
+      SCOPED_TRACE(size);
+      ExpectLocatorBuckets(vtkPointCloudUtilities::BucketPoints(set.second, size), set.second);
+    }
+  }
+}
+
+TEST(PointCloudUtilities, BucketPointsCoarsensBeyondFourBucketsAPoint)
+{
+  const double low[3] = { 0.0, 0.0, 0.0 };
+  const double high[3] = { 10.0, 10.0, 10.0 };
+  const std::vector<double> xyz = Box(2000, low, high, 17);
+  // 0.01 asks for 1e9 buckets; at most 4 x 2000 are made, evenly on every axis.
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, 0.01);
+  const std::int64_t buckets =
+    static_cast<std::int64_t>(grid.Divisions[0]) * grid.Divisions[1] * grid.Divisions[2];
+  EXPECT_LE(buckets, 8000);
+  EXPECT_GE(buckets, 4000);
+  // The box's extents differ a little by axis (random points), so the divisions by one at most.
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    EXPECT_NEAR(grid.Divisions[axis], 20, 1) << "axis " << axis;
+  }
+  ExpectLocatorBuckets(grid, xyz);
+}
+
+TEST(PointCloudUtilities, BucketPointsOfNoPointsIsOneEmptyBucket)
+{
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints({}, 0.1);
+  EXPECT_EQ(grid.Offsets, (std::vector<std::int64_t>{ 0, 0 }));
+  EXPECT_TRUE(grid.Ids.empty());
+  std::int64_t visited = 0;
+  const double x[3] = { 0.0, 0.0, 0.0 };
+  grid.Near(x, 1.0)([&](std::int64_t, const double*) { ++visited; });
+  EXPECT_EQ(visited, 0);
+}
