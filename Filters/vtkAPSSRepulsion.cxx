@@ -233,6 +233,9 @@ int vtkAPSSRepulsion::RequestData(
   std::unique_ptr<std::atomic<unsigned char>[]> needed(
     movable < n ? new std::atomic<unsigned char>[static_cast<std::size_t>(n)] : nullptr);
   vtkSMPThreadLocal<pcc::GatheredPoints> localGathered;
+  // Each particle's choice of sphere or quadric, carried from its last step (RepulsionStep):
+  // its own state, written only by its own step, so the same for any thread count.
+  std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
   this->UpdateProgress(0.0);
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
@@ -322,7 +325,7 @@ int vtkAPSSRepulsion::RequestData(
           gathered.Gather(surfaceGrid, anchor, h + margin);
           const pcc::RepulsionOutcome outcome =
             pcc::RepulsionStep(s, grid.Coordinates.data(), sortedNormals.data(), density.data(),
-              grid.Near(anchor, cutoff), surfacePoints, surfaceAt, settings, y, m);
+              grid.Near(anchor, cutoff), surfacePoints, surfaceAt, settings, y, m, &anisotropic[i]);
           if (outcome == pcc::RepulsionOutcome::Degenerate)
           {
             ++stuck;

@@ -674,12 +674,17 @@ APSSQuadricFitResult APSSQuadricFit(
  */
 template<typename CandidatesAt>
 bool APSSQuadricProject(const double x[3], const APSSPoints& points, CandidatesAt&& candidatesAt,
-  double h, int iterations, double result[3], double resultNormal[3])
+  double h, int iterations, double result[3], double resultNormal[3],
+  APSSQuadricFitResult* lastFit = nullptr)
 {
   double y[3] = { x[0], x[1], x[2] };
   for (int step = 0; step < std::max(iterations, 1); ++step)
   {
     const APSSQuadricFitResult fit = APSSQuadricFit(y, candidatesAt(y), points, h);
+    if (lastFit)
+    {
+      *lastFit = fit;
+    }
     if (!fit.Valid)
     {
       std::copy_n(x, 3, result);

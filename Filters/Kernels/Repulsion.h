@@ -61,8 +61,14 @@ enum class RepulsionSurface
 /// variance (four coefficients from the same points): on a coarse 10k sphere scan the quadric
 /// everywhere cost residue 0 -> 0.05 % and p95 distance 0.09 -> 0.17 % of the diagonal. A ratio
 /// of 1/2 was as good on the tubes (trefoil residue 0.48 % instead of 0.43 %). The choice is
-/// made at every step, at the particle: made once per call (at the incoming positions) or from
-/// the fit after the step (one fit fewer), the trefoil's residue doubled (0.96 %, 0.90 %).
+/// made at every step, at the particle: made once per call (at the incoming positions), the
+/// trefoil's residue doubled (0.96 %). A caller that keeps the particle's `anisotropic` state
+/// (RepulsionStep) takes the choice from the quadric of the particle's previous step's last
+/// projection, fitted within that projection's last move of where the particle now is: one fit
+/// of three fewer a quadric step, the repulsion 15 % faster, and over nine trefoil scans the
+/// same figures (means of the residue 0.36 / 0.18 % against 0.37 / 0.19 % on the test's and
+/// the bench's scans; an earlier single-scan measurement, before the confidence weights, had
+/// found 0.90 %: the trefoil's outcome is chaotic in such changes).
 constexpr double RepulsionAnisotropyRatio = 0.75;
 constexpr double RepulsionAnisotropyBend = 0.05;
 
@@ -185,12 +191,17 @@ bool SphereStep(const double x[3], const double tangent[3], double length, doubl
  * smoothing: on a two-view scan of the two-legged shape the median distance of the particles to
  * the true surface grew from 0.012 % to 0.14 % of the diagonal in 40 steps).
  * Writes the new position and unit normal (the old ones unless the outcome is Moved).
+ *
+ * `anisotropic` (optional, RepulsionSurface::Quadric) carries the particle's choice of surface
+ * from one step to the next: -1 unknown (the quadric is fitted at the particle to decide), 0 the
+ * sphere, 1 the quadric. On return it holds the choice of the quadric fitted in the step's last
+ * projection, or -1 after a sphere step or none (see RepulsionAnisotropyRatio).
  */
 template<typename Particles, typename SurfaceAt>
 RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const double* normals,
   const double* density, const Particles& neighbors, const APSSPoints& surface,
   SurfaceAt&& surfaceAt, const RepulsionSettings& settings, double result[3],
-  double resultNormal[3])
+  double resultNormal[3], signed char* anisotropic = nullptr)
 {
   const double* x = particles + 3 * self;
   const double* n = normals + 3 * self;
@@ -219,9 +230,16 @@ RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const
     std::min(length, settings.AverageSpacing) / RepulsionAngleDivisor(settings.AngleMode) / length;
   double projected[3];
   double normal[3];
-  if (settings.Surface == RepulsionSurface::Quadric &&
-    APSSQuadricFit(x, surfaceAt(x), surface, h)
-      .IsAnisotropic(h, RepulsionAnisotropyRatio, RepulsionAnisotropyBend))
+  const bool useQuadric = settings.Surface == RepulsionSurface::Quadric &&
+    (anisotropic && *anisotropic >= 0
+        ? *anisotropic == 1
+        : APSSQuadricFit(x, surfaceAt(x), surface, h)
+            .IsAnisotropic(h, RepulsionAnisotropyRatio, RepulsionAnisotropyBend));
+  if (anisotropic)
+  {
+    *anisotropic = -1;
+  }
+  if (useQuadric)
   {
     // The plane's step (the same arc length as the sphere's rotation, to first order), then the
     // quadric's projections.
@@ -230,10 +248,16 @@ RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const
     {
       moved[c] = x[c] + step * tangent[c];
     }
+    APSSQuadricFitResult last;
     if (!APSSQuadricProject(
-          moved, surface, surfaceAt, h, settings.NumberOfProjections, projected, normal))
+          moved, surface, surfaceAt, h, settings.NumberOfProjections, projected, normal, &last))
     {
       return RepulsionOutcome::Degenerate;
+    }
+    if (anisotropic)
+    {
+      *anisotropic =
+        last.IsAnisotropic(h, RepulsionAnisotropyRatio, RepulsionAnisotropyBend) ? 1 : 0;
     }
   }
   else if (!detail::SphereStep(

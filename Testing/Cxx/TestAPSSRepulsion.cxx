@@ -482,6 +482,79 @@ TEST(RepulsionKernel, PlaneStepMovesAlongTheTangent)
   }
 }
 
+// The quadric's choice carried from step to step (RepulsionStep's `anisotropic`): on the tube a
+// quadric step reports the quadric (its curvatures are 0 and 4), and the next step taken with
+// that choice is the step that fits the quadric afresh to decide, to the last bit; a forced
+// sphere step differs, and after it the choice is unknown again. On the sphere the step is the
+// sphere's and the choice stays unknown.
+TEST(RepulsionKernel, AnisotropyIsCarriedToTheNextStep)
+{
+  const auto doubles = [](const std::vector<float>& v)
+  { return std::vector<double>(v.begin(), v.end()); };
+  pcc::RepulsionSettings settings;
+  settings.SupportRadius = 0.18;
+  settings.AverageSpacing = 0.09;
+  settings.NumberOfProjections = 2;
+  settings.Surface = pcc::RepulsionSurface::Quadric;
+  const auto step = [&](const std::vector<double>& xyz, const std::vector<double>& normals,
+                      const std::vector<double>& surface, std::int64_t i, signed char& choice,
+                      double y[3], double m[3])
+  {
+    const AllParticles all(xyz.size() / 3);
+    const std::vector<double> density = Densities(xyz, all, settings.SupportRadius);
+    return pcc::RepulsionStep(i, xyz.data(), normals.data(), density.data(), all.Of(xyz.data()),
+      normals.data(), all.At(surface.data()), settings, y, m, &choice);
+  };
+
+  vtkSmartPointer<vtkPolyData> tube = TubeWithBand();
+  std::vector<double> xyz = PointsOf(tube);
+  std::vector<double> normals = doubles(NormalsOf(tube));
+  const std::vector<double> surface = xyz;
+  // A particle on the band's rim: pushed into the band.
+  std::int64_t rim = -1;
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(xyz.size() / 3) && rim < 0; ++i)
+  {
+    const double phi = std::atan2(xyz[3 * i + 2], xyz[3 * i + 1]);
+    if (std::abs(std::abs(xyz[3 * i]) - 0.3) < 0.03 && phi > 0.5 && phi < 2.5)
+    {
+      rim = i;
+    }
+  }
+  ASSERT_GE(rim, 0);
+  signed char choice = -1;
+  double y[3];
+  double m[3];
+  ASSERT_EQ(step(xyz, normals, surface, rim, choice, y, m), pcc::RepulsionOutcome::Moved);
+  EXPECT_EQ(choice, 1);
+  std::copy_n(y, 3, &xyz[3 * rim]);
+  std::copy_n(m, 3, &normals[3 * rim]);
+  signed char carried = 1;
+  signed char fresh = -1;
+  signed char sphere = 0;
+  double yCarried[3], mCarried[3], yFresh[3], mFresh[3], ySphere[3], mSphere[3];
+  ASSERT_EQ(
+    step(xyz, normals, surface, rim, carried, yCarried, mCarried), pcc::RepulsionOutcome::Moved);
+  ASSERT_EQ(step(xyz, normals, surface, rim, fresh, yFresh, mFresh), pcc::RepulsionOutcome::Moved);
+  ASSERT_EQ(
+    step(xyz, normals, surface, rim, sphere, ySphere, mSphere), pcc::RepulsionOutcome::Moved);
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_EQ(yCarried[c], yFresh[c]);
+    EXPECT_EQ(mCarried[c], mFresh[c]);
+  }
+  EXPECT_EQ(carried, 1);
+  EXPECT_EQ(fresh, 1);
+  EXPECT_EQ(sphere, -1);
+  EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(ySphere, yFresh)), 1e-6);
+
+  vtkSmartPointer<vtkPolyData> ball = SphereWithCapHole(2000, 30.0 * Degree);
+  const std::vector<double> ballXyz = PointsOf(ball);
+  const std::vector<double> ballNormals = doubles(NormalsOf(ball));
+  signed char ballChoice = -1;
+  ASSERT_EQ(step(ballXyz, ballNormals, ballXyz, 0, ballChoice, y, m), pcc::RepulsionOutcome::Moved);
+  EXPECT_EQ(ballChoice, -1);
+}
+
 TEST(RepulsionKernel, StaysWithoutRepulsionOrWithADegenerateFit)
 {
   pcc::RepulsionSettings settings;
@@ -755,6 +828,7 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
     settings.NumberOfProjections = repulsion->GetNumberOfProjections();
     settings.Surface = fit == vtkAPSSRepulsion::QUADRIC_FIT ? pcc::RepulsionSurface::Quadric
                                                             : pcc::RepulsionSurface::Sphere;
+    std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
     for (int iteration = 0; iteration < 2; ++iteration)
     {
       const std::vector<double> density = Densities(xyz, all, h);
@@ -766,7 +840,7 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
         {
           pcc::RepulsionStep(i, xyz.data(), normals.data(), density.data(), all.Of(xyz.data()),
             pcc::APSSPoints(surfaceNormals.data(), confident ? confidence.data() : nullptr),
-            all.At(surface.data()), settings, &next[3 * i], &nextNormals[3 * i]);
+            all.At(surface.data()), settings, &next[3 * i], &nextNormals[3 * i], &anisotropic[i]);
         }
       }
       xyz.swap(next);
