@@ -196,7 +196,9 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // fill 87.3 %, NN CV 0.172. The residue depends on the seed (0.29 / 0.36 / 0.48 % for seeds
 // 3 / 5 / 7; 0.46 / 0.81 / 0.85 % before the weights): its guard has a margin for that. With
 // the quadric fit's monomial sums (other roundings only): residue 0.27 %, hole fill 87.1 %, the
-// rest the same (seeds 5 / 7: 0.37 / 0.53 %).
+// rest the same (seeds 5 / 7: 0.37 / 0.53 %). With the repulsion's choice of surface carried
+// between steps: 7 passes, residue 0.21 %, accuracy mean 0.050 %, completeness 97.6 %, hole fill
+// 88.6 %, NN CV 0.172 (seeds 5 / 7: 0.53 / 0.23 %).
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
