@@ -863,8 +863,8 @@ int main(int argc, char** argv)
   // pages when they are freed. A fixed threshold maps the largest and gives them back. Not
   // lower: a mapped block is zeroed page by page at its first touch, and two threads faulting
   // pages in wait on each other. `consolidate run` on 200k points, peak resident memory and
-  // seconds at 2 threads: glibc's default 190-200 MB, 9.5 s; 16 MiB 186-189 MB, 9.5 s; 4 MiB
-  // 175 MB, 10.3 s.
+  // seconds at 2 threads: glibc's default 185-195 MiB, 9.5 s; 16 MiB 182-185 MiB, 9.5 s; 4
+  // MiB 171 MiB, 10.3 s.
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
 #endif
   MessageCapture::Install();
