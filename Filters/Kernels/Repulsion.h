@@ -17,7 +17,8 @@
 //   the plane case projects onto the plane).
 // - The new normal is the gradient of the last fit at the final point, turned to agree with n_i.
 // - RepulsionSurface::Quadric (our addition, used by the composite filter): where the height
-//   quadric fitted at the particle has two clearly different curvatures, the same tangential move
+//   quadric fitted at the particle (or, carried from its previous step, the one of its last
+//   projection) has two clearly different curvatures, the same tangential move
 //   as the plane's, then the projections onto APSSQuadricFit's quadric, which keeps a tube's two
 //   curvatures where the sphere takes their mean; the sphere's step elsewhere.
 //
