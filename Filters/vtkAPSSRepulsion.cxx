@@ -34,9 +34,9 @@ vtkStandardNewMacro(vtkAPSSRepulsion);
 namespace
 {
 
-// The surface candidates near a point of a repulsion step: the copy gathered around the
-// particle while the point stays within the margin of it, else a walk of the buckets. Both list
-// the points within h in increasing sorted index, so a fit sums them in the same order.
+// The surface candidates near a point of a repulsion step: the points gathered around the
+// particle while the point stays within the margin of their centre, else a walk of the buckets.
+// Both list the points within h in increasing sorted index, so a fit sums them in the same order.
 struct SurfaceCandidates
 {
   const pcc::GatheredPoints* Gathered; // nullptr: walk
@@ -188,6 +188,7 @@ int vtkAPSSRepulsion::RequestData(
   settings.AngleMode = this->AngleMode == ARC_LENGTH ? pcc::RepulsionAngleMode::ArcLength
                                                      : pcc::RepulsionAngleMode::AsPrinted;
   settings.NumberOfProjections = this->NumberOfProjections;
+  settings.ProjectionTolerance = this->ProjectionTolerance * h;
   settings.Surface = this->SurfaceFit == QUADRIC_FIT ? pcc::RepulsionSurface::Quadric
                                                      : pcc::RepulsionSurface::Sphere;
 
@@ -215,12 +216,17 @@ int vtkAPSSRepulsion::RequestData(
   }
   const pcc::APSSPoints surfacePoints(
     surfaceNormals.data(), confidenceArray ? surfaceConfidence.data() : nullptr);
-  // Larger than a move of the AS_PRINTED reading (at most Lavg / (2 pi) = h / (4 pi) = 0.08 h
-  // with the automatic h, before a projection of a small fraction of that): the fit and the
-  // projections of a step read the surface points within h + margin of the particle, gathered
-  // once; a point farther than the margin (ARC_LENGTH's larger moves) walks the buckets again.
-  // A larger margin only makes every fit visit more points that get no weight.
-  const double margin = 0.1 * h;
+  // Each particle keeps the surface points within h + margin of where they were last gathered
+  // around it, and the fits and projections of its steps read them while their query stays
+  // within the margin of that centre; a query farther (ARC_LENGTH's larger moves) walks the
+  // buckets. A step's queries stay within a move of the AS_PRINTED reading of the particle (at
+  // most Lavg / (2 pi) = h / (4 pi) = 0.08 h with the automatic h, before a projection of a small
+  // fraction of that), so the points are gathered again once the particle is more than
+  // margin - 0.1 h from the centre: most particles move far less than h over a call, and a
+  // gather (a walk of 1.3 h) cost as much as a fit when it was made every step. A larger margin
+  // makes every fit visit more points that get no weight.
+  const double margin = 0.2 * h;
+  const double regather = margin - 0.1 * h;
   vtkIdType movable = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -232,7 +238,8 @@ int vtkAPSSRepulsion::RequestData(
   // them when every particle moves; in a later pass of the consolidation only a few do).
   std::unique_ptr<std::atomic<unsigned char>[]> needed(
     movable < n ? new std::atomic<unsigned char>[static_cast<std::size_t>(n)] : nullptr);
-  vtkSMPThreadLocal<pcc::GatheredPoints> localGathered;
+  // By particle id, written only by that particle's step.
+  std::vector<pcc::GatheredPoints> gathered(static_cast<std::size_t>(n));
   // Each particle's choice of sphere or quadric, carried from its last step (RepulsionStep):
   // its own state, written only by its own step, so the same for any thread count.
   std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
@@ -292,15 +299,15 @@ int vtkAPSSRepulsion::RequestData(
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
-        pcc::GatheredPoints& gathered = localGathered.Local();
         double& maximumMove = localMaximumMove.Local();
         vtkIdType& stuck = localStuck.Local();
-        const double* anchor = nullptr;
+        const pcc::GatheredPoints* near = nullptr;
         const auto surfaceAt = [&](const double* y)
         {
-          return SurfaceCandidates{ pcc::detail::Distance2(y, anchor) <= margin * margin ? &gathered
-                                                                                         : nullptr,
-            surfaceGrid.Near(y, h) };
+          return SurfaceCandidates{
+            pcc::detail::Distance2(y, near->Center) <= margin * margin ? near : nullptr,
+            surfaceGrid.Near(y, h)
+          };
         };
         for (vtkIdType s = begin; s < end; ++s)
         {
@@ -321,8 +328,13 @@ int vtkAPSSRepulsion::RequestData(
             std::copy_n(&normals[3 * i], 3, m);
             continue;
           }
-          anchor = &grid.Coordinates[3 * s];
-          gathered.Gather(surfaceGrid, anchor, h + margin);
+          const double* anchor = &grid.Coordinates[3 * s];
+          pcc::GatheredPoints& own = gathered[i];
+          if (!own.Grid || pcc::detail::Distance2(anchor, own.Center) > regather * regather)
+          {
+            own.Gather(surfaceGrid, anchor, h + margin);
+          }
+          near = &own;
           const pcc::RepulsionOutcome outcome =
             pcc::RepulsionStep(s, grid.Coordinates.data(), sortedNormals.data(), density.data(),
               grid.Near(anchor, cutoff), surfacePoints, surfaceAt, settings, y, m, &anisotropic[i]);
@@ -415,6 +427,7 @@ void vtkAPSSRepulsion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AverageSpacing: " << this->AverageSpacing << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "NumberOfProjections: " << this->NumberOfProjections << "\n";
+  os << indent << "ProjectionTolerance: " << this->ProjectionTolerance << "\n";
   os << indent << "AngleMode: " << (this->AngleMode == ARC_LENGTH ? "ArcLength" : "AsPrinted")
      << "\n";
   os << indent << "SurfaceFit: " << (this->SurfaceFit == QUADRIC_FIT ? "Quadric" : "Sphere")

@@ -7,7 +7,8 @@
  * repulsion term of WLOP (RepulsionMu, support radius h), keeps only its tangential part, and
  * turns by that much about the centre of the algebraic sphere fitted at it (Guennebaud & Gross
  * 2007, weights (1 - r^2/h^2)^4), by the angle of the paper's eq. (5), bounded through Lavg and
- * by pi/4; then it is refitted and projected onto the APSS NumberOfProjections times. Where the fit
+ * by pi/4; then it is refitted and projected onto the APSS NumberOfProjections times (fewer once a
+ * projection moves it by ProjectionTolerance x h or less). Where the fit
  * is a plane it moves along the tangent in the plane. With SurfaceFit QUADRIC_FIT the sphere is
  * replaced, wherever the surface has two clearly different curvatures, by a height quadric fitted
  * to the particles' positions and normals (Kernels/APSS.h, APSSQuadricFit), which keeps both
@@ -138,6 +139,18 @@ public:
 
   ///@{
   /**
+   * The projections of a move stop once one moves the particle by this fraction of h or less.
+   * Default 0 (always NumberOfProjections), range [0, 1]. vtkIterativeConsolidation uses 1e-3: a
+   * move of the AS_PRINTED reading starts within a small fraction of h of the surface, so most
+   * first projections already land within it, and the next would refit at nearly the same point
+   * (docs/ALGORITHM.md: the repulsion 22 % faster, the same figures over eleven scans).
+   */
+  vtkSetClampMacro(ProjectionTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ProjectionTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * The reading of eq. (5): AS_PRINTED (0, the default, with the 2 pi) or ARC_LENGTH (1, without:
    * about 6 times faster per iteration, but the particles near a filling hole oscillate).
    */
@@ -198,6 +211,7 @@ protected:
   double AverageSpacing = 0.0;
   int NumberOfIterations = 40;
   int NumberOfProjections = 3;
+  double ProjectionTolerance = 0.0;
   int AngleMode = AS_PRINTED;
   int SurfaceFit = SPHERE_FIT;
 

@@ -589,6 +589,10 @@ int vtkIterativeConsolidation::RequestData(
       // fill 86.7 -> 87.2 %; two-legs and Fig. 10 scans unchanged or better (Fig. 10 residue
       // 0.051 -> 0.007 %). One projection: 21.2 s, but trefoil completeness 96.8 % (target 97 %).
       repulsion->SetNumberOfProjections(2);
+      // And the second only where the first moved the particle by more than 1e-3 h (most land
+      // closer): the repulsion 22 % faster, the figures of eleven scans the same or better
+      // (docs/ALGORITHM.md).
+      repulsion->SetProjectionTolerance(1e-3);
       if (!(error = runner.Run(repulsion, base + 0.55 * share, base + 0.85 * share)).empty())
       {
         return fail(pass, REPULSION_STAGE, error);

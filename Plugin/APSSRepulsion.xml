@@ -75,6 +75,13 @@
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Refit-and-project steps after each move (the paper's 3).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ProjectionTolerance" command="SetProjectionTolerance" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The projections of a move stop once one moves the particle by this fraction of the
+          support radius or less (0 = always Number Of Projections).
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ComputedSupportRadius" command="GetComputedSupportRadius" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The support radius h the last update used.</Documentation>
@@ -90,6 +97,7 @@
         <Property name="SupportRadiusFactor"/>
         <Property name="AverageSpacing"/>
         <Property name="NumberOfProjections"/>
+        <Property name="ProjectionTolerance"/>
       </PropertyGroup>
       <OutputPort name="Particles" index="0"/>
       <Hints>

@@ -668,13 +668,14 @@ APSSQuadricFitResult APSSQuadricFit(
 }
 
 /**
- * Project x onto the surface of APSSQuadricFit by iterating fit and move to the foot,
- * `iterations` times (at least once). Returns true with the point and the last fit's normal;
- * false, with `result` = x, when a fit along the way is not Valid.
+ * Project x onto the surface of APSSQuadricFit by iterating fit and move to the foot, at most
+ * `iterations` times (at least once), stopping early once a move is `tolerance` or less (0:
+ * always `iterations` moves), as APSSProject. Returns true with the point and the last fit's
+ * normal; false, with `result` = x, when a fit along the way is not Valid.
  */
 template<typename CandidatesAt>
 bool APSSQuadricProject(const double x[3], const APSSPoints& points, CandidatesAt&& candidatesAt,
-  double h, int iterations, double result[3], double resultNormal[3],
+  double h, int iterations, double tolerance, double result[3], double resultNormal[3],
   APSSQuadricFitResult* lastFit = nullptr)
 {
   double y[3] = { x[0], x[1], x[2] };
@@ -690,8 +691,14 @@ bool APSSQuadricProject(const double x[3], const APSSPoints& points, CandidatesA
       std::copy_n(x, 3, result);
       return false;
     }
+    const double move2 = (fit.Foot[0] - y[0]) * (fit.Foot[0] - y[0]) +
+      (fit.Foot[1] - y[1]) * (fit.Foot[1] - y[1]) + (fit.Foot[2] - y[2]) * (fit.Foot[2] - y[2]);
     std::copy_n(fit.Foot, 3, y);
     std::copy_n(fit.Normal, 3, resultNormal);
+    if (move2 <= tolerance * tolerance)
+    {
+      break;
+    }
   }
   std::copy_n(y, 3, result);
   return true;

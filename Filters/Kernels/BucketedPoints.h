@@ -181,23 +181,25 @@ struct BucketedPoints
 };
 
 /**
- * The candidates of one walk copied out: the sorted indices and coordinates of the points within
- * a radius, in the walk's order (increasing sorted index). A filter gathers once around a
- * particle and walks the copy several times (the APSS fits and projections of a repulsion step,
- * which all stay close to it); any point within a smaller ball around a nearby centre is among
- * them, in the same order as a walk of the buckets for that ball would visit it, so the kernels'
- * sums are the same either way. Reusable scratch (one per thread).
+ * The candidates of one walk kept: the sorted indices of the points of a grid within a radius of
+ * a centre, in the walk's order (increasing sorted index). A filter gathers once around a
+ * particle and walks the list many times (the APSS fits and projections of a repulsion step, and
+ * of the next steps while the particle stays near the centre); any point within a smaller ball
+ * around a nearby point is among them, in the same order as a walk of the buckets for that ball
+ * would visit it, so the kernels' sums are the same either way. Reusable scratch.
  */
 struct GatheredPoints
 {
+  const BucketedPoints* Grid = nullptr; ///< nullptr until the first Gather
+  double Center[3] = { 0.0, 0.0, 0.0 };
   std::vector<std::int64_t> Ids;
-  std::vector<double> Coordinates;
 
   /// Replace the contents by the points of `grid` within `radius` of x.
   void Gather(const BucketedPoints& grid, const double x[3], double radius)
   {
+    this->Grid = &grid;
+    std::copy_n(x, 3, this->Center);
     this->Ids.clear();
-    this->Coordinates.clear();
     const double r2 = radius * radius;
     grid.Near(x, radius)(
       [&](std::int64_t s, const double* p)
@@ -208,7 +210,6 @@ struct GatheredPoints
         if (dx * dx + dy * dy + dz * dz <= r2)
         {
           this->Ids.push_back(s);
-          this->Coordinates.insert(this->Coordinates.end(), p, p + 3);
         }
       });
   }
@@ -217,9 +218,10 @@ struct GatheredPoints
   template<typename F>
   void operator()(F&& f) const
   {
-    for (std::size_t k = 0; k < this->Ids.size(); ++k)
+    const double* coordinates = this->Grid->Coordinates.data();
+    for (const std::int64_t s : this->Ids)
     {
-      f(this->Ids[k], this->Coordinates.data() + 3 * k);
+      f(s, coordinates + 3 * s);
     }
   }
 };

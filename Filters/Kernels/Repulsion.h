@@ -14,7 +14,8 @@
 //     v' = v cos(varpi) + (r x v) sin(varpi) + r (r . v)(1 - cos(varpi)),  v = x_i - c.
 //   Plane: move by min{|l'|, Lavg} / k along l' (the limit of the rotation as R grows).
 // - Then NumberOfProjections times: refit the APSS at the moved point and project onto it (eq. (6);
-//   the plane case projects onto the plane).
+//   the plane case projects onto the plane), stopping early once a projection moves the point by
+//   ProjectionTolerance or less.
 // - The new normal is the gradient of the last fit at the final point, turned to agree with n_i.
 // - RepulsionSurface::Quadric (our addition, used by the composite filter): where the height
 //   quadric fitted at the particle (or, carried from its previous step, the one of its last
@@ -89,6 +90,9 @@ struct RepulsionSettings
   double AverageSpacing = 0.0; ///< Lavg of eq. (5)
   RepulsionAngleMode AngleMode = RepulsionAngleMode::AsPrinted;
   int NumberOfProjections = 3;
+  /// The projections stop once one moves the point by this or less (world units; 0: always
+  /// NumberOfProjections).
+  double ProjectionTolerance = 0.0;
   RepulsionSurface Surface = RepulsionSurface::Sphere;
 };
 
@@ -173,8 +177,8 @@ bool SphereStep(const double x[3], const double tangent[3], double length, doubl
     return false;
   }
   APSSFitResult last = fit;
-  return APSSProject(
-           moved, surface, surfaceAt, h, settings.NumberOfProjections, 0.0, projected, &last) &&
+  return APSSProject(moved, surface, surfaceAt, h, settings.NumberOfProjections,
+           settings.ProjectionTolerance, projected, &last) &&
     last.GetNormal(projected, normal);
 }
 } // namespace detail
@@ -250,8 +254,8 @@ RepulsionOutcome RepulsionStep(std::int64_t self, const double* particles, const
       moved[c] = x[c] + step * tangent[c];
     }
     APSSQuadricFitResult last;
-    if (!APSSQuadricProject(
-          moved, surface, surfaceAt, h, settings.NumberOfProjections, projected, normal, &last))
+    if (!APSSQuadricProject(moved, surface, surfaceAt, h, settings.NumberOfProjections,
+          settings.ProjectionTolerance, projected, normal, &last))
     {
       return RepulsionOutcome::Degenerate;
     }

@@ -496,7 +496,7 @@ TEST(APSS, ConfidenceWeighsThePoints)
   EXPECT_GT(y[2], 0.05);
   EXPECT_LT(y[2], 0.15);
   ASSERT_TRUE(
-    pcc::APSSQuadricProject(x, layers.Normals.data(), AllPoints(layers), h, 3, y, normal));
+    pcc::APSSQuadricProject(x, layers.Normals.data(), AllPoints(layers), h, 3, 0.0, y, normal));
   EXPECT_GT(y[2], 0.05);
   EXPECT_LT(y[2], 0.15);
 
@@ -510,8 +510,8 @@ TEST(APSS, ConfidenceWeighsThePoints)
   {
     EXPECT_NEAR(y[c], z[c], 1e-12);
   }
-  ASSERT_TRUE(pcc::APSSQuadricProject(x, trusted, AllPoints(layers), h, 3, y, normal));
-  ASSERT_TRUE(pcc::APSSQuadricProject(x, trustedScaled, AllPoints(layers), h, 3, z, normal));
+  ASSERT_TRUE(pcc::APSSQuadricProject(x, trusted, AllPoints(layers), h, 3, 0.0, y, normal));
+  ASSERT_TRUE(pcc::APSSQuadricProject(x, trustedScaled, AllPoints(layers), h, 3, 0.0, z, normal));
   EXPECT_NEAR(y[2], 0.0, 1e-5);
   for (int c = 0; c < 3; ++c)
   {
@@ -556,7 +556,7 @@ TEST(APSSQuadric, KeepsBothCurvaturesOfATube)
     double y[3];
     double normal[3];
     ASSERT_TRUE(
-      pcc::APSSQuadricProject(x, cloud.Normals.data(), AllPoints(cloud), h, 5, y, normal));
+      pcc::APSSQuadricProject(x, cloud.Normals.data(), AllPoints(cloud), h, 5, 0.0, y, normal));
     const double off = std::hypot(y[1], y[2]) - radius;
     worstQuadric = std::max(worstQuadric, std::abs(off));
     const double truth[3] = { 0.0, y[1] / (radius + off), y[2] / (radius + off) };
@@ -570,6 +570,42 @@ TEST(APSSQuadric, KeepsBothCurvaturesOfATube)
   EXPECT_LT(worstQuadric, 2e-3 * radius);
   EXPECT_LT(worstNormal, 0.03);
   EXPECT_GT(worstSphere, 10.0 * worstQuadric);
+}
+
+TEST(APSSQuadric, ProjectionStopsOnceAMoveIsWithinTheTolerance)
+{
+  // A point 0.05 above an exact unit sphere cap: the first projection moves it about 0.05, the
+  // second by far less. The tolerance decides how many fits run, and stopping early gives
+  // exactly the result of that many iterations.
+  const double center[3] = { 0.0, 0.0, 0.0 };
+  const double axis[3] = { 0.0, 0.0, 1.0 };
+  const OrientedPoints cloud = SphereCap(center, 1.0, axis, 40.0 * Pi / 180.0, 2000, 1.0, 53);
+  const double h = 0.3;
+  const double x[3] = { 0.01, -0.02, 1.05 };
+  int fits = 0;
+  const auto counted = [&](const double*)
+  {
+    ++fits;
+    return All(cloud);
+  };
+  const auto project = [&](int iterations, double tolerance, double y[3])
+  {
+    fits = 0;
+    double normal[3];
+    EXPECT_TRUE(pcc::APSSQuadricProject(
+      x, cloud.Normals.data(), counted, h, iterations, tolerance, y, normal));
+    return fits;
+  };
+  double once[3], twice[3], all[3], stopped[3];
+  EXPECT_EQ(project(1, 0.0, once), 1);
+  EXPECT_EQ(project(2, 0.0, twice), 2);
+  EXPECT_EQ(project(5, 0.0, all), 5);
+  EXPECT_GT(Distance(x, once), 0.04);
+  EXPECT_LT(Distance(once, twice), 1e-3);
+  EXPECT_EQ(project(5, 1.0, stopped), 1);
+  EXPECT_TRUE(std::equal(stopped, stopped + 3, once));
+  EXPECT_EQ(project(5, 0.01, stopped), 2);
+  EXPECT_TRUE(std::equal(stopped, stopped + 3, twice));
 }
 
 TEST(APSSQuadric, PlaneAndDegenerateNeighbourhoods)
@@ -616,7 +652,7 @@ TEST(APSSQuadric, PlaneAndDegenerateNeighbourhoods)
   EXPECT_FALSE(pcc::APSSQuadricFit(q, All(line), line.Normals.data(), 1e-3).Valid);
   double y[3] = { -1.0, -1.0, -1.0 };
   double n[3];
-  EXPECT_FALSE(pcc::APSSQuadricProject(q, line.Normals.data(), AllPoints(line), 2.0, 3, y, n));
+  EXPECT_FALSE(pcc::APSSQuadricProject(q, line.Normals.data(), AllPoints(line), 2.0, 3, 0.0, y, n));
   for (int c = 0; c < 3; ++c)
   {
     EXPECT_EQ(y[c], q[c]);

@@ -765,7 +765,8 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   // the masks leave a minority movable (the densities of only their neighbours are computed);
   // a "Confidence" array reaches the fits in the order of the sorted surface.
   const auto check = [](vtkPolyData* cloud, double h, double lavg, int mode, bool masked,
-                       int fit = vtkAPSSRepulsion::SPHERE_FIT, bool confident = false)
+                       int fit = vtkAPSSRepulsion::SPHERE_FIT, bool confident = false,
+                       double tolerance = 0.0)
   {
     const vtkIdType n = cloud->GetNumberOfPoints();
     std::vector<unsigned char> movable(static_cast<std::size_t>(n), 1);
@@ -802,6 +803,7 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
     repulsion->SetAngleMode(mode);
     repulsion->SetSurfaceFit(fit);
     repulsion->SetNumberOfIterations(2);
+    repulsion->SetProjectionTolerance(tolerance);
     repulsion->Update();
     ASSERT_EQ(repulsion->GetOutput()->GetNumberOfPoints(), n);
 
@@ -826,6 +828,7 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
     settings.AngleMode = mode == vtkAPSSRepulsion::ARC_LENGTH ? pcc::RepulsionAngleMode::ArcLength
                                                               : pcc::RepulsionAngleMode::AsPrinted;
     settings.NumberOfProjections = repulsion->GetNumberOfProjections();
+    settings.ProjectionTolerance = tolerance * h;
     settings.Surface = fit == vtkAPSSRepulsion::QUADRIC_FIT ? pcc::RepulsionSurface::Quadric
                                                             : pcc::RepulsionSurface::Sphere;
     std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
@@ -885,6 +888,9 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
   check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false);
   check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::QUADRIC_FIT);
   check(rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, false, vtkAPSSRepulsion::SPHERE_FIT, true);
+  // The composite's projection tolerance, on both surfaces.
+  check(
+    rough, 0.2, 0.1, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::SPHERE_FIT, false, 1e-3);
   const PlaneFrame frame;
   vtkSmartPointer<vtkPolyData> plane = PlaneWithHole(frame, 0.04, 0.3);
   check(plane, 0.15, 0.075, vtkAPSSRepulsion::AS_PRINTED, true);
@@ -895,6 +901,8 @@ TEST(APSSRepulsion, BucketWalkEqualsBruteForce)
     TubeWithBand(), 0.18, 0.09, vtkAPSSRepulsion::AS_PRINTED, true, vtkAPSSRepulsion::QUADRIC_FIT);
   check(TubeWithBand(), 0.18, 0.09, vtkAPSSRepulsion::AS_PRINTED, true,
     vtkAPSSRepulsion::QUADRIC_FIT, true);
+  check(TubeWithBand(), 0.18, 0.09, vtkAPSSRepulsion::AS_PRINTED, true,
+    vtkAPSSRepulsion::QUADRIC_FIT, true, 1e-3);
 }
 
 // A tube of radius 0.25 (the trefoil's) with h near its radius, and a band cut across it: the
