@@ -222,9 +222,10 @@ int vtkAPSSRepulsion::RequestData(
   // buckets. A step's queries stay within a move of the AS_PRINTED reading of the particle (at
   // most Lavg / (2 pi) = h / (4 pi) = 0.08 h with the automatic h, before a projection of a small
   // fraction of that), so the points are gathered again once the particle is more than
-  // margin - 0.1 h from the centre: most particles move far less than h over a call, and a
-  // gather (a walk of 1.3 h) cost as much as a fit when it was made every step. A larger margin
-  // makes every fit visit more points that get no weight.
+  // margin - 0.1 h from the centre. Gathered every step (margin 0.1 h), the gathers were 9 % of
+  // a consolidation; most particles move far less than h over a call. Margins of 0.2 / 0.3 / 0.5
+  // h: repulsion 6.7 / 6.9 / 7.2-7.5 s against 7.3 s at 1 thread (the trefoil bench scan): a
+  // larger margin makes every fit visit more points that get no weight.
   const double margin = 0.2 * h;
   const double regather = margin - 0.1 * h;
   vtkIdType movable = 0;
