@@ -263,13 +263,15 @@ int vtkWLOPFilter::RequestData(
   // weight `mu` moves the particles to `next`, swaps, and returns the largest move.
   std::vector<double> next(particles.size());
   std::vector<double> particleDensity(static_cast<std::size_t>(numberOfParticles));
-  std::vector<std::int64_t> rank(static_cast<std::size_t>(numberOfParticles));
   const auto step = [&](double mu)
   {
-    pcc::BucketedPoints particleGrid;
+    // The particles are also updated in this bucket order: consecutive particles walk nearly
+    // the same input buckets, which stay in cache (in the particles' own order, a random draw
+    // from the input, every walk read memory afresh).
+    const pcc::BucketedPoints particleGrid =
+      vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
     if (mu > 0.0)
     {
-      particleGrid = vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
       vtkSMPTools::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
         {
@@ -277,7 +279,6 @@ int vtkWLOPFilter::RequestData(
           {
             const double* x = &particleGrid.Coordinates[3 * s];
             particleDensity[s] = pcc::WLOPDensity(x, s, particleGrid.Near(x, cutoff), h);
-            rank[particleGrid.Ids[s]] = s;
           }
         });
     }
@@ -287,8 +288,9 @@ int vtkWLOPFilter::RequestData(
       [&](vtkIdType begin, vtkIdType end)
       {
         double& maximumMove = localMaximumMove.Local();
-        for (vtkIdType i = begin; i < end; ++i)
+        for (vtkIdType s = begin; s < end; ++s)
         {
+          const vtkIdType i = particleGrid.Ids[s];
           const double* x = &particles[3 * i];
           double* y = &next[3 * i];
           if (!alive[i] || frozen[i])
@@ -296,7 +298,7 @@ int vtkWLOPFilter::RequestData(
             std::copy_n(x, 3, y);
             continue;
           }
-          pcc::WLOPUpdate(x, mu > 0.0 ? rank[i] : -1, inputGrid.Near(x, cutoff), v,
+          pcc::WLOPUpdate(x, mu > 0.0 ? s : -1, inputGrid.Near(x, cutoff), v,
             particleGrid.Near(x, cutoff), particleDensity.data(), h, mu, y);
           maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(x, y)));
         }
