@@ -310,9 +310,10 @@ int vtkAPSSRepulsion::RequestData(
             surfaceGrid.Near(y, h)
           };
         };
+        const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
         for (vtkIdType s = begin; s < end; ++s)
         {
-          if (vtkPointCloudUtilities::IsDesignatedThread())
+          if (designated)
           {
             this->CheckAbort();
           }

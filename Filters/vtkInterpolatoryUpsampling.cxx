@@ -249,9 +249,10 @@ int vtkInterpolatoryUpsampling::RequestData(
         [&](vtkIdType begin, vtkIdType end)
         {
           Scratch& scratch = localScratch.Local();
+          const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
           for (vtkIdType i = begin; i < end; ++i)
           {
-            if (vtkPointCloudUtilities::IsDesignatedThread())
+            if (designated)
             {
               this->CheckAbort();
             }

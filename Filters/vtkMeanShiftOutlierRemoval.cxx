@@ -53,9 +53,10 @@ struct FindNeighbors
   {
     vtkIdList* list = this->List.Local();
     double x[3];
+    const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
     for (vtkIdType i = begin; i < end; ++i)
     {
-      if (vtkPointCloudUtilities::IsDesignatedThread() && this->Filter->CheckAbort())
+      if (designated && this->Filter->CheckAbort())
       {
         return;
       }

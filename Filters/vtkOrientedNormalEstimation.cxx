@@ -107,9 +107,10 @@ struct EstimateNormals
     pcc::SheetScratch& scratch = this->Scratch.Local();
     const double* xyz = this->Points.data();
     const std::size_t k = static_cast<std::size_t>(this->K);
+    const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
     for (vtkIdType i = begin; i < end; ++i)
     {
-      if (vtkPointCloudUtilities::IsDesignatedThread())
+      if (designated)
       {
         this->Filter->CheckAbort();
       }

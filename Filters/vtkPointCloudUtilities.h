@@ -157,7 +157,9 @@ public:
    * True on the one thread of a vtkSMPTools loop that should call CheckAbort() and report
    * progress, and true outside any parallel scope. Use it instead of
    * vtkSMPTools::GetSingleThread(), which in VTK 9.2 crashes with the STDThread backend when a
-   * loop runs inline on the calling thread (a range no longer than the grain).
+   * loop runs inline on the calling thread (a range no longer than the grain). Ask once per
+   * range of a loop, not per element: the answer holds for the whole range, and the lookup was
+   * 1 % of a consolidation when asked per particle.
    */
   static bool IsDesignatedThread();
 

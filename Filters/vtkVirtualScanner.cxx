@@ -141,9 +141,10 @@ public:
       vtkSMPTools::For(0, static_cast<vtkIdType>(numberOfBands), 1,
         [&](vtkIdType begin, vtkIdType end)
         {
+          const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
           for (vtkIdType b = begin; b < end; ++b)
           {
-            if (vtkPointCloudUtilities::IsDesignatedThread())
+            if (designated)
             {
               this->Algorithm->CheckAbort();
             }

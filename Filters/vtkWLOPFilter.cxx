@@ -238,9 +238,10 @@ int vtkWLOPFilter::RequestData(
     vtkSMPTools::For(0, numberOfPoints,
       [&](vtkIdType begin, vtkIdType end)
       {
+        const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
         for (vtkIdType s = begin; s < end; ++s)
         {
-          if (vtkPointCloudUtilities::IsDesignatedThread())
+          if (designated)
           {
             this->CheckAbort();
           }
