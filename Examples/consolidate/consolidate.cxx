@@ -866,6 +866,11 @@ int main(int argc, char** argv)
   // seconds at 2 threads: glibc's default 185-195 MiB, 9.5 s; 16 MiB 182-185 MiB, 9.5 s; 4
   // MiB 171 MiB, 10.3 s.
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
+  // A fixed mmap threshold also fixes the trim threshold at its default, 128 KiB: every array
+  // freed at the top of the heap gave its pages back, and the next stage faulted them in again
+  // (80-100k page faults a run). Never trimmed: 34-36k, 0.4-0.7 s less at 2 threads (three
+  // alternating runs: 7.2-8.3 s against 7.7-8.9 s), the peak the same (184-199 MiB either way).
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
   MessageCapture::Install();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
