@@ -198,7 +198,9 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // the quadric fit's monomial sums (other roundings only): residue 0.27 %, hole fill 87.1 %, the
 // rest the same (seeds 5 / 7: 0.37 / 0.53 %). With the repulsion's choice of surface carried
 // between steps: 7 passes, residue 0.21 %, accuracy mean 0.050 %, completeness 97.6 %, hole fill
-// 88.6 %, NN CV 0.172 (seeds 5 / 7: 0.53 / 0.23 %).
+// 88.6 %, NN CV 0.172 (seeds 5 / 7: 0.53 / 0.23 %). With the second projection only where the
+// first moved by more than 1e-3 h: 6 passes, residue 0.20 %, accuracy mean 0.052 %, completeness
+// 97.3 %, hole fill 87.3 %, NN CV 0.171 (seeds 5 / 7: 0.28 / 0.15 %).
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
