@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkAPSSRepulsion);
@@ -241,6 +242,9 @@ int vtkAPSSRepulsion::RequestData(
     movable < n ? new std::atomic<unsigned char>[static_cast<std::size_t>(n)] : nullptr);
   // By particle id, written only by that particle's step.
   std::vector<pcc::GatheredPoints> gathered(static_cast<std::size_t>(n));
+  // The density terms of each movable particle (neighbour's sorted index, theta), kept for its
+  // repulsion term in the same iteration (WLOPThetaPairs): one exp per pair instead of two.
+  std::vector<std::vector<std::pair<std::int64_t, double>>> pairs(static_cast<std::size_t>(n));
   // Each particle's choice of sphere or quadric, carried from its last step (RepulsionStep):
   // its own state, written only by its own step, so the same for any thread count.
   std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
@@ -286,10 +290,18 @@ int vtkAPSSRepulsion::RequestData(
       {
         for (vtkIdType s = begin; s < end; ++s)
         {
-          std::copy_n(&normals[3 * grid.Ids[s]], 3, &sortedNormals[3 * s]);
-          if (!needed || needed[s].load(std::memory_order_relaxed))
+          const vtkIdType i = grid.Ids[s];
+          std::copy_n(&normals[3 * i], 3, &sortedNormals[3 * s]);
+          const double* x = &grid.Coordinates[3 * s];
+          if (alive[i] && !frozen[i])
           {
-            const double* x = &grid.Coordinates[3 * s];
+            std::vector<std::pair<std::int64_t, double>>& own = pairs[i];
+            own.clear();
+            density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h,
+              [&](std::int64_t q, double theta) { own.emplace_back(q, theta); });
+          }
+          else if (!needed || needed[s].load(std::memory_order_relaxed))
+          {
             density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h);
           }
         }
@@ -337,9 +349,16 @@ int vtkAPSSRepulsion::RequestData(
             own.Gather(surfaceGrid, anchor, h + margin);
           }
           near = &own;
-          const pcc::RepulsionOutcome outcome =
-            pcc::RepulsionStep(s, grid.Coordinates.data(), sortedNormals.data(), density.data(),
-              grid.Near(anchor, cutoff), surfacePoints, surfaceAt, settings, y, m, &anisotropic[i]);
+          const auto walk = [&](auto&& f)
+          {
+            for (const auto& pair : pairs[i])
+            {
+              f(pair.first, &grid.Coordinates[3 * pair.first], pair.second);
+            }
+          };
+          const pcc::RepulsionOutcome outcome = pcc::RepulsionStep(s, grid.Coordinates.data(),
+            sortedNormals.data(), density.data(), pcc::WLOPThetaPairs<decltype(walk)>{ walk },
+            surfacePoints, surfaceAt, settings, y, m, &anisotropic[i]);
           if (outcome == pcc::RepulsionOutcome::Degenerate)
           {
             ++stuck;

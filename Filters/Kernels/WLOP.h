@@ -96,6 +96,15 @@ IdNeighbors<Index> Neighbors(const double* coordinates, const Index* ids, std::s
 template<typename Candidates>
 double WLOPDensity(const double* c, std::int64_t self, const Candidates& candidates, double h)
 {
+  return WLOPDensity(c, self, candidates, h, [](std::int64_t, double) {});
+}
+
+/// WLOPDensity that also hands each term to `term(l, theta)`, in candidate order (a caller keeps
+/// them for the WLOPRepulsion of the same point: WLOPThetaPairs).
+template<typename Candidates, typename Term>
+double WLOPDensity(
+  const double* c, std::int64_t self, const Candidates& candidates, double h, Term&& term)
+{
   const double scale = -16.0 / (h * h);
   const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   double density = 1.0;
@@ -105,11 +114,26 @@ double WLOPDensity(const double* c, std::int64_t self, const Candidates& candida
       const double r2 = detail::Distance2(c, p);
       if (r2 < cutoff2 && l != self)
       {
-        density += std::exp(scale * r2);
+        const double theta = std::exp(scale * r2);
+        density += theta;
+        term(l, theta);
       }
     });
   return density;
 }
+
+/**
+ * The neighbours of one particle with their theta already known: `Pairs(f)` calls
+ * f(index, xyz pointer, theta) for every other particle closer than the cut-off, as WLOPDensity
+ * at that particle handed them over (the same candidates in the same order, so WLOPRepulsion
+ * sums exactly what it would from a walk). A repulsion computes each density and then each
+ * particle's repulsion over the same pairs: kept, the pairs cost their exp once.
+ */
+template<typename Pairs>
+struct WLOPThetaPairs
+{
+  Pairs Walk;
+};
 
 /**
  * The attraction term of the update of the particle at `x`: the average of the candidate input
@@ -161,29 +185,22 @@ bool WLOPAttraction(const double x[3], const Candidates& candidates, const doubl
  * tangential part of l. Writes l to `result` and returns true; returns false, with l = 0, when no
  * other particle is within the cut-off.
  */
-template<typename Candidates>
-bool WLOPRepulsion(const double x[3], std::int64_t self, const Candidates& candidates,
+template<typename Pairs>
+bool WLOPRepulsion(const double x[3], std::int64_t, const WLOPThetaPairs<Pairs>& pairs,
   const double* density, double h, double mu, double result[3])
 {
-  const double scale = -16.0 / (h * h);
-  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   const double rMin = WLOPMinimumDistanceFraction * h;
   double sum[3] = { 0.0, 0.0, 0.0 };
   double weightSum = 0.0;
-  candidates(
-    [&](std::int64_t q, const double* xq)
+  pairs.Walk(
+    [&](std::int64_t q, const double* xq, double theta)
     {
-      const double r2 = detail::Distance2(x, xq);
-      if (r2 >= cutoff2 || q == self)
-      {
-        return;
-      }
-      const double r = std::sqrt(r2);
+      const double r = std::sqrt(detail::Distance2(x, xq));
       if (r < rMin)
       {
         return;
       }
-      const double weight = density[q] * std::exp(scale * r2) / r;
+      const double weight = density[q] * theta / r;
       sum[0] += weight * (x[0] - xq[0]);
       sum[1] += weight * (x[1] - xq[1]);
       sum[2] += weight * (x[2] - xq[2]);
@@ -194,6 +211,28 @@ bool WLOPRepulsion(const double x[3], std::int64_t self, const Candidates& candi
     result[c] = weightSum > 0.0 ? mu * sum[c] / weightSum : 0.0;
   }
   return weightSum > 0.0;
+}
+
+/// The same over candidates, theta computed for each one closer than the cut-off.
+template<typename Candidates>
+bool WLOPRepulsion(const double x[3], std::int64_t self, const Candidates& candidates,
+  const double* density, double h, double mu, double result[3])
+{
+  const double scale = -16.0 / (h * h);
+  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
+  const auto walk = [&](auto&& f)
+  {
+    candidates(
+      [&](std::int64_t q, const double* xq)
+      {
+        const double r2 = detail::Distance2(x, xq);
+        if (r2 < cutoff2 && q != self)
+        {
+          f(q, xq, std::exp(scale * r2));
+        }
+      });
+  };
+  return WLOPRepulsion(x, self, WLOPThetaPairs<decltype(walk)>{ walk }, density, h, mu, result);
 }
 
 /**
