@@ -196,8 +196,10 @@ int vtkAPSSRepulsion::RequestData(
   // --- The iterations: Jacobi, every move from the previous positions and normals. Every
   // neighbour sum walks the buckets of the points sorted by a locator's buckets
   // (Kernels/BucketedPoints.h), in sorted order: the sums do not depend on the threads.
-  std::vector<double> next(particles.size());
-  std::vector<double> nextNormals(normals.size());
+  // The particles that do not move hold their values in both buffers: only the movers are
+  // written.
+  std::vector<double> next = particles;
+  std::vector<double> nextNormals = normals;
   std::vector<unsigned char> moved(static_cast<std::size_t>(n), 0);
   const double cutoff = pcc::WLOPCutoff(h);
   // The surface the particles move along: the APSS of the particles as they come in (see
@@ -248,11 +250,24 @@ int vtkAPSSRepulsion::RequestData(
   // Each particle's choice of sphere or quadric, carried from its last step (RepulsionStep):
   // its own state, written only by its own step, so the same for any thread count.
   std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
+  std::vector<vtkIdType> movers;
   this->UpdateProgress(0.0);
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
     const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
     const double cutoff2 = cutoff * cutoff;
+    // The movable particles in sorted order: the loops over them share the work evenly between
+    // the threads (a later pass moves a few clusters of particles around the fronts, which an
+    // even split of all the particles gave mostly to one thread).
+    movers.clear();
+    for (vtkIdType s = 0; s < n; ++s)
+    {
+      if (alive[grid.Ids[s]] && !frozen[grid.Ids[s]])
+      {
+        movers.push_back(s);
+      }
+    }
+    const vtkIdType numberOfMovers = static_cast<vtkIdType>(movers.size());
     if (needed)
     {
       vtkSMPTools::For(0, n,
@@ -263,17 +278,12 @@ int vtkAPSSRepulsion::RequestData(
             needed[s].store(0, std::memory_order_relaxed);
           }
         });
-      vtkSMPTools::For(0, n,
+      vtkSMPTools::For(0, numberOfMovers,
         [&](vtkIdType begin, vtkIdType end)
         {
-          for (vtkIdType s = begin; s < end; ++s)
+          for (vtkIdType v = begin; v < end; ++v)
           {
-            const vtkIdType i = grid.Ids[s];
-            if (!alive[i] || frozen[i])
-            {
-              continue;
-            }
-            const double* x = &grid.Coordinates[3 * s];
+            const double* x = &grid.Coordinates[3 * movers[v]];
             grid.Near(x, cutoff)(
               [&](std::int64_t q, const double* p)
               {
@@ -309,7 +319,7 @@ int vtkAPSSRepulsion::RequestData(
 
     vtkSMPThreadLocal<double> localMaximumMove(0.0);
     vtkSMPThreadLocal<vtkIdType> localStuck(0);
-    vtkSMPTools::For(0, n,
+    vtkSMPTools::For(0, numberOfMovers,
       [&](vtkIdType begin, vtkIdType end)
       {
         double& maximumMove = localMaximumMove.Local();
@@ -323,7 +333,7 @@ int vtkAPSSRepulsion::RequestData(
           };
         };
         const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
-        for (vtkIdType s = begin; s < end; ++s)
+        for (vtkIdType v = begin; v < end; ++v)
         {
           if (designated)
           {
@@ -333,15 +343,10 @@ int vtkAPSSRepulsion::RequestData(
           {
             return;
           }
+          const vtkIdType s = movers[v];
           const vtkIdType i = grid.Ids[s];
           double* y = &next[3 * i];
           double* m = &nextNormals[3 * i];
-          if (!alive[i] || frozen[i])
-          {
-            std::copy_n(&particles[3 * i], 3, y);
-            std::copy_n(&normals[3 * i], 3, m);
-            continue;
-          }
           const double* anchor = &grid.Coordinates[3 * s];
           pcc::GatheredPoints& own = gathered[i];
           if (!own.Grid || pcc::detail::Distance2(anchor, own.Center) > regather * regather)
