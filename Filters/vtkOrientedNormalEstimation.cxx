@@ -17,6 +17,7 @@
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/NormalOrientation.h"
 #include "Kernels/PCANormal.h"
 #include "Kernels/Statistics.h"
@@ -40,9 +41,6 @@ constexpr double PCAProgress = 0.5;
 // Blocks of points between two progress reports of the PCA.
 constexpr int ProgressBlocks = 20;
 
-// Factor by which the k-nearest search radius grows until it holds k points.
-constexpr double RadiusGrowth = 1.5;
-
 // Points sampled to choose the starting radius of the k-nearest search.
 constexpr vtkIdType RadiusSamples = 1000;
 
@@ -55,8 +53,8 @@ constexpr std::size_t NearNeighbors = 7;
 struct EstimateNormals
 {
   const std::vector<double>& Points;
-  vtkIdType NumberOfPoints;
-  vtkStaticPointLocator* Locator;
+  const pcc::BucketedPoints& Grid; // for the k nearest
+  vtkStaticPointLocator* Locator;  // for the neighbourhoods of Radius > 0 (else nullptr)
   int K;
   double SearchRadius; // where the k-nearest search starts
   double Radius;       // of the PCA neighbourhood; 0 = the k nearest
@@ -69,12 +67,13 @@ struct EstimateNormals
   std::vector<double>& Projected;
   vtkAlgorithm* Filter;
 
-  EstimateNormals(const std::vector<double>& points, vtkStaticPointLocator* locator, int k,
-    double searchRadius, double radius, bool quadric, pcc::NeighborGraph& graph,
-    std::vector<double>& normals, std::vector<float>& confidence, std::vector<unsigned char>& valid,
-    std::vector<unsigned char>& twoSided, std::vector<double>& projected, vtkAlgorithm* filter)
+  EstimateNormals(const std::vector<double>& points, const pcc::BucketedPoints& grid,
+    vtkStaticPointLocator* locator, int k, double searchRadius, double radius, bool quadric,
+    pcc::NeighborGraph& graph, std::vector<double>& normals, std::vector<float>& confidence,
+    std::vector<unsigned char>& valid, std::vector<unsigned char>& twoSided,
+    std::vector<double>& projected, vtkAlgorithm* filter)
     : Points(points)
-    , NumberOfPoints(static_cast<vtkIdType>(points.size() / 3))
+    , Grid(grid)
     , Locator(locator)
     , K(k)
     , SearchRadius(searchRadius)
@@ -93,7 +92,7 @@ struct EstimateNormals
   vtkSMPThreadLocalObject<vtkIdList> Found;
   vtkSMPThreadLocal<std::vector<vtkIdType>> Neighborhood;
   vtkSMPThreadLocal<std::vector<vtkIdType>> Near;
-  vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> Candidates;
+  vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> Candidates;
   vtkSMPThreadLocal<pcc::SheetScratch> Scratch;
 
   void Initialize() {}
@@ -103,7 +102,7 @@ struct EstimateNormals
     vtkIdList* found = this->Found.Local();
     std::vector<vtkIdType>& neighborhood = this->Neighborhood.Local();
     std::vector<vtkIdType>& near = this->Near.Local();
-    std::vector<std::pair<double, vtkIdType>>& candidates = this->Candidates.Local();
+    std::vector<std::pair<double, std::int64_t>>& candidates = this->Candidates.Local();
     pcc::SheetScratch& scratch = this->Scratch.Local();
     const double* xyz = this->Points.data();
     const std::size_t k = static_cast<std::size_t>(this->K);
@@ -119,40 +118,20 @@ struct EstimateNormals
         return;
       }
       const double* x = xyz + 3 * i;
-      // The exact k nearest other points, ties to the lower id, from a radius query grown until it
-      // holds them (vtkStaticPointLocator::FindClosestNPoints is ten times slower on scans). The
-      // result does not depend on the starting radius, only the time does.
-      double radius = this->SearchRadius;
-      for (;;)
-      {
-        this->Locator->FindPointsWithinRadius(radius, x, found);
-        if (found->GetNumberOfIds() > this->K || found->GetNumberOfIds() == this->NumberOfPoints)
-        {
-          break;
-        }
-        radius *= RadiusGrowth;
-      }
-      candidates.clear();
-      for (vtkIdType n = 0; n < found->GetNumberOfIds(); ++n)
-      {
-        const vtkIdType id = found->GetId(n);
-        if (id != i)
-        {
-          const double* p = xyz + 3 * id;
-          const double d[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
-          candidates.emplace_back(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], id);
-        }
-      }
-      const std::size_t written = std::min(candidates.size(), k);
-      if (written < candidates.size())
-      {
-        std::nth_element(candidates.begin(), candidates.begin() + written, candidates.end());
-      }
-      std::sort(candidates.begin(), candidates.begin() + written);
+      // The exact k nearest other points, ties to the lower id: the k + 1 nearest points hold
+      // them (with the point itself, unless more than k + 1 points coincide with it, when the
+      // first k are the answer). The bucket walk instead of vtkStaticPointLocator's radius
+      // queries: those were a third of the normals' time (VTK reads every point through
+      // GetTuple), and its FindClosestNPoints is ten times slower on scans.
+      this->Grid.Nearest(x, k + 1, this->SearchRadius, candidates);
       std::uint32_t* row = this->Graph.Ids.data() + static_cast<std::size_t>(i) * k;
-      for (std::size_t n = 0; n < written; ++n)
+      std::size_t written = 0;
+      for (const auto& candidate : candidates)
       {
-        row[n] = static_cast<std::uint32_t>(candidates[n].second);
+        if (candidate.second != i && written < k)
+        {
+          row[written++] = static_cast<std::uint32_t>(candidate.second);
+        }
       }
       std::fill(row + written, row + k, pcc::NeighborGraph::NoNeighbor);
 
@@ -355,9 +334,16 @@ int vtkOrientedNormalEstimation::RequestData(
   // --- Neighbours, PCA normals, projections.
   const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
   this->ComputedNumberOfNeighbors = k;
-  vtkNew<vtkStaticPointLocator> locator;
+  vtkSmartPointer<vtkStaticPointLocator> locator = vtkSmartPointer<vtkStaticPointLocator>::New();
   locator->SetDataSet(input);
   locator->BuildLocator();
+  const double searchRadius = StartingRadius(input, locator, k);
+  // Buckets of the starting radius: a k-nearest walk reads about 3 x 3 rows of them.
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(points, searchRadius);
+  if (this->Radius <= 0.0)
+  {
+    locator = nullptr;
+  }
 
   pcc::NeighborGraph graph;
   graph.NumberOfPoints = static_cast<std::size_t>(n);
@@ -369,7 +355,7 @@ int vtkOrientedNormalEstimation::RequestData(
   std::vector<unsigned char> twoSided(static_cast<std::size_t>(n));
   std::vector<double> projected(3 * static_cast<std::size_t>(n));
   this->UpdateProgress(0.0);
-  EstimateNormals estimate(points, locator, k, StartingRadius(input, locator, k), this->Radius,
+  EstimateNormals estimate(points, grid, locator, k, searchRadius, this->Radius,
     this->FitOrder == QUADRIC_FIT, graph, normals, confidence, valid, twoSided, projected, this);
   // In blocks, for the progress; each point is computed on its own, so the blocks change nothing.
   for (int block = 0; block < ProgressBlocks; ++block)
