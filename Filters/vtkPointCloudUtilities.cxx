@@ -140,6 +140,12 @@ bool vtkPointCloudUtilities::CheckCellIds(vtkPolyData* pd, std::string& reason)
 bool vtkPointCloudUtilities::CheckCoordinates(vtkPoints* points, std::string& reason)
 {
   const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  if (n > MaximumNumberOfPoints)
+  {
+    reason = std::to_string(n) + " points, more than " + std::to_string(MaximumNumberOfPoints) +
+      " (the bucket grids index them in 32 bits).";
+    return false;
+  }
   double x[3];
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -364,7 +370,8 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
     divisions[axis] = size > 0.0 && extent > 0.0 ? std::max(1.0, std::ceil(extent / size)) : 1.0;
     total *= divisions[axis];
   }
-  const double cap = 4.0 * std::max<double>(static_cast<double>(n), 1000.0);
+  // At most 2^32 - 1 entries of 32-bit offsets.
+  const double cap = std::min(4.0 * std::max<double>(static_cast<double>(n), 1000.0), 4294967294.0);
   const double shrink = total > cap ? std::cbrt(cap / total) : 1.0;
   // vtkStaticPointLocator's grid with fixed divisions (the rule the kernels' walks assume, and
   // the one the filters used when this copied a locator's buckets out, 8 % of a consolidation's
@@ -383,7 +390,7 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
   }
   const std::int64_t row = grid.Divisions[0];
   const std::int64_t slab = row * grid.Divisions[1];
-  std::vector<std::int64_t> bucket(static_cast<std::size_t>(n));
+  std::vector<std::uint32_t> bucket(static_cast<std::size_t>(n));
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -396,7 +403,7 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
             static_cast<int>((xyz[3 * i + axis] - grid.Origin[axis]) * grid.InverseSpacing[axis]);
           index[axis] = std::min(std::max(cell, 0), grid.Divisions[axis] - 1);
         }
-        bucket[i] = index[0] + index[1] * row + index[2] * slab;
+        bucket[i] = static_cast<std::uint32_t>(index[0] + index[1] * row + index[2] * slab);
       }
     });
   // A counting sort: the points of a bucket in increasing id, so the sorted index of a point is a
@@ -414,7 +421,7 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
   // bucket b + 1; then the offsets move up by one bucket.
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const std::int64_t s = grid.Offsets[bucket[i]]++;
+    const std::uint32_t s = grid.Offsets[bucket[i]]++;
     grid.Ids[s] = i;
     std::copy_n(&xyz[3 * i], 3, &grid.Coordinates[3 * s]);
   }

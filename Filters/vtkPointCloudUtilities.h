@@ -67,10 +67,14 @@ public:
    */
   static constexpr double MaximumCoordinate = 1e100;
 
+  /// The most points a filter takes: the bucket grids (BucketPoints) index them in 32 bits.
+  static constexpr vtkIdType MaximumNumberOfPoints = 4294967295;
+
   /**
-   * Check the coordinates of `points` (nullptr counts as no points): every one finite and at
-   * most MaximumCoordinate in magnitude, which also keeps the bounding-box diagonal finite (at
-   * most 2 sqrt(3) MaximumCoordinate). Returns false with the reason in `reason` otherwise.
+   * Check the coordinates of `points` (nullptr counts as no points): at most
+   * MaximumNumberOfPoints of them, every one finite and at most MaximumCoordinate in magnitude,
+   * which also keeps the bounding-box diagonal finite (at most 2 sqrt(3) MaximumCoordinate).
+   * Returns false with the reason in `reason` otherwise.
    */
   static bool CheckCoordinates(vtkPoints* points, std::string& reason);
 
@@ -138,7 +142,8 @@ public:
    * The points `xyz` (xyz triples) sorted by the buckets of a uniform grid, for the kernels'
    * bucket walks (Kernels/BucketedPoints.h). The grid is the one vtkStaticPointLocator builds
    * with fixed divisions: buckets of about `size` per axis (one on a flat axis or when size <= 0),
-   * at most 4 per point (per 1000 points for small sets; the grid is coarsened evenly beyond),
+   * at most 4 per point (per 1000 points for small sets) and fewer than 2^32 (the grid is
+   * coarsened evenly beyond),
    * over the points' bounds inflated to a nonzero volume. Ids are sorted within each bucket: the
    * sorted index of a point is a function of the data only, for any thread count, and a walk
    * visits the points within a ball in increasing sorted index. No points: one empty bucket.

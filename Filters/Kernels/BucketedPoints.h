@@ -31,8 +31,10 @@ struct BucketedPoints
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double InverseSpacing[3] = { 1.0, 1.0, 1.0 };
   int Divisions[3] = { 1, 1, 1 };
-  std::vector<std::int64_t> Offsets{ 0,
-    0 };                           ///< one entry per bucket, plus one (default: one empty)
+  /// One entry per bucket, plus one (default: one empty). 32 bits: the grids hold fewer than
+  /// 2^32 points and buckets (vtkPointCloudUtilities::BucketPoints), and at the peak of a
+  /// consolidation the offsets of the final refinement's grid were 13 MB in 64 bits.
+  std::vector<std::uint32_t> Offsets{ 0, 0 };
   std::vector<double> Coordinates; ///< xyz of the points in bucket order
   std::vector<std::int64_t> Ids;   ///< the input id of each sorted point
 

@@ -154,7 +154,7 @@ TEST(PointCloudUtilities, BucketPointsCoarsensBeyondFourBucketsAPoint)
 TEST(PointCloudUtilities, BucketPointsOfNoPointsIsOneEmptyBucket)
 {
   const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints({}, 0.1);
-  EXPECT_EQ(grid.Offsets, (std::vector<std::int64_t>{ 0, 0 }));
+  EXPECT_EQ(grid.Offsets, (std::vector<std::uint32_t>{ 0, 0 }));
   EXPECT_TRUE(grid.Ids.empty());
   std::int64_t visited = 0;
   const double x[3] = { 0.0, 0.0, 0.0 };
