@@ -257,8 +257,9 @@ int vtkAPSSRepulsion::RequestData(
     const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
     const double cutoff2 = cutoff * cutoff;
     // The movable particles in sorted order: the loops over them share the work evenly between
-    // the threads (a later pass moves a few clusters of particles around the fronts, which an
-    // even split of all the particles gave mostly to one thread).
+    // the threads (a later pass moves a few clusters of particles around the fronts, and an
+    // even split of all the particles gave the threads uneven shares of them: 2-3 % of the
+    // repulsion at 2 threads).
     movers.clear();
     for (vtkIdType s = 0; s < n; ++s)
     {

@@ -120,9 +120,9 @@ struct EstimateNormals
       const double* x = xyz + 3 * i;
       // The exact k nearest other points, ties to the lower id: the k + 1 nearest points hold
       // them (with the point itself, unless more than k + 1 points coincide with it, when the
-      // first k are the answer). The bucket walk instead of vtkStaticPointLocator's radius
-      // queries: those were a third of the normals' time (VTK reads every point through
-      // GetTuple), and its FindClosestNPoints is ten times slower on scans.
+      // first k are the answer). The bucket walk instead of growing vtkStaticPointLocator radius
+      // queries, which read every point through GetTuple: `consolidate normals` on 1M points
+      // 7.4 -> 5.4 s at 2 threads (and FindClosestNPoints is ten times slower on scans).
       this->Grid.Nearest(x, k + 1, this->SearchRadius, candidates);
       std::uint32_t* row = this->Graph.Ids.data() + static_cast<std::size_t>(i) * k;
       std::size_t written = 0;
