@@ -142,11 +142,11 @@ public:
    * The points `xyz` (xyz triples) sorted by the buckets of a uniform grid, for the kernels'
    * bucket walks (Kernels/BucketedPoints.h). The grid is the one vtkStaticPointLocator builds
    * with fixed divisions: buckets of about `size` per axis (one on a flat axis or when size <= 0),
-   * at most 4 per point (per 1000 points for small sets) and fewer than 2^32 (the grid is
-   * coarsened evenly beyond),
-   * over the points' bounds inflated to a nonzero volume. Ids are sorted within each bucket: the
-   * sorted index of a point is a function of the data only, for any thread count, and a walk
-   * visits the points within a ball in increasing sorted index. No points: one empty bucket.
+   * at most 4 per point (per 1000 points for small sets) and fewer than 2^32 in all (the grid
+   * is coarsened evenly beyond), over the points' bounds inflated to a nonzero volume. Ids are
+   * sorted within each bucket: the sorted index of a point is a function of the data only, for any
+   * thread count, and a walk visits the points within a ball in increasing sorted index. No points:
+   * one empty bucket.
    */
   static pcc::BucketedPoints BucketPoints(const std::vector<double>& xyz, double size);
 #endif

@@ -869,7 +869,9 @@ int main(int argc, char** argv)
   // A fixed mmap threshold also fixes the trim threshold at its default, 128 KiB: every array
   // freed at the top of the heap gave its pages back, and the next stage faulted them in again
   // (80-100k page faults a run). Never trimmed: 34-36k, 0.4-0.7 s less at 2 threads (three
-  // alternating runs: 7.2-8.3 s against 7.7-8.9 s), the peak the same (184-199 MiB either way).
+  // alternating runs: 7.2-8.3 s against 7.7-8.9 s). The heap keeps what a stage freed, so the
+  // peak rose 5-10 MiB (198-208 against 190-199 MiB), until the grids' 32-bit offsets took it
+  // back to 188-196 MiB (Kernels/BucketedPoints.h).
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
   MessageCapture::Install();
