@@ -17,6 +17,11 @@ option(BUILD_TESTING "Build the tests" ON)
 option(BUILD_SHARED_LIBS "Shared libraries (ParaView loads the plugin as one)" ON)
 
 add_compile_options(-Wall -Wextra)
+# Nothing here reads errno after a math call; with it set, every std::sqrt carries a branch to the
+# library call, and a loop holding one is not vectorized (the WLOP kernels' weights).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-math-errno)
+endif ()
 set(pcc_sanitizer_flags "")
 if (PCC_ENABLE_SANITIZERS)
   # float-cast-overflow is not part of GCC's 'undefined' group; casts of out-of-range values matter here.

@@ -18,11 +18,13 @@ set(classes
 # the tests include them directly.
 set(kernel_sources
   Kernels/DepthRaster.cxx
+  Kernels/Exp.cxx
   Kernels/NormalOrientation.cxx)
 set(kernel_headers
   Kernels/APSS.h
   Kernels/BucketedPoints.h
   Kernels/DepthRaster.h
+  Kernels/Exp.h
   Kernels/MeanShift.h
   Kernels/NormalOrientation.h
   Kernels/OneRing.h

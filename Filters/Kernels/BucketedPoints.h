@@ -49,8 +49,10 @@ struct BucketedPoints
     double Center[3];
     double Radius;
 
+    /// The walk as runs of consecutive sorted indices: f(begin, end, xyz pointer of begin) for
+    /// each row of buckets, in the order operator() visits the points.
     template<typename F>
-    void operator()(F&& f) const
+    void Runs(F&& f) const
     {
       const BucketedPoints& g = *this->Grid;
       const std::int64_t row = g.Divisions[0];
@@ -75,12 +77,25 @@ struct BucketedPoints
           const std::int64_t base = j * row + k * slab;
           const std::int64_t begin = g.Offsets[base + g.Index(this->Center[0] - chord, 0, -1)];
           const std::int64_t end = g.Offsets[base + g.Index(this->Center[0] + chord, 0, 1) + 1];
-          for (std::int64_t s = begin; s < end; ++s)
+          if (begin < end)
           {
-            f(s, g.Coordinates.data() + 3 * s);
+            f(begin, end, g.Coordinates.data() + 3 * begin);
           }
         }
       }
+    }
+
+    template<typename F>
+    void operator()(F&& f) const
+    {
+      this->Runs(
+        [&](std::int64_t begin, std::int64_t end, const double* xyz)
+        {
+          for (std::int64_t s = begin; s < end; ++s, xyz += 3)
+          {
+            f(s, xyz);
+          }
+        });
     }
   };
 

@@ -19,13 +19,19 @@
 // point on top of the particle gets a large but finite weight and pulls it onto itself; in the
 // repulsion a particle closer than that is skipped, since it gives no direction to move away in.
 // Sums run in neighbour order, so a result depends only on the data and the order of the lists.
+// The thetas of a walk are computed in blocks by ExpBlock (Kernels/Exp.h), not by std::exp
+// (detail::ForEachWeight).
 #ifndef pcc_WLOP_h
 #define pcc_WLOP_h
+
+#include "Exp.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 namespace pcc
 {
@@ -42,10 +48,13 @@ inline double WLOPCutoff(double h)
   return WLOPCutoffFraction * h;
 }
 
-/// theta(r) = exp(-16 r^2 / h^2), h > 0.
+/// theta(r) = exp(-16 r^2 / h^2), h > 0, r < 6.6 h (ExpBlock's range), as the kernels compute it.
 inline double WLOPTheta(double r, double h)
 {
-  return std::exp(-16.0 * r * r / (h * h));
+  const double argument = -16.0 * r * r / (h * h);
+  double theta;
+  ExpBlock(&argument, &theta, 1);
+  return theta;
 }
 
 namespace detail
@@ -89,6 +98,140 @@ IdNeighbors<Index> Neighbors(const double* coordinates, const Index* ids, std::s
   return { coordinates, ids, count };
 }
 
+namespace detail
+{
+/// Whether a candidate walker also offers its walk as runs of consecutive indices and
+/// coordinates (BucketedPoints::Candidates::Runs).
+struct RunVisitor
+{
+  void operator()(std::int64_t, std::int64_t, const double*) const {}
+};
+template<typename Candidates, typename = void>
+struct HasRuns : std::false_type
+{
+};
+template<typename Candidates>
+struct HasRuns<Candidates,
+  std::void_t<decltype(std::declval<const Candidates&>().Runs(RunVisitor{}))>> : std::true_type
+{
+};
+
+/**
+ * The walk every WLOP sum is made of. For every candidate l other than `self` closer than
+ * WLOPCutoff(h) to c, in candidate order: its weight w_l = weigh(theta_l, r_l^2, l), then
+ * f(l, xyz pointer, w_l). Returns `sum` plus the weights, added in that order.
+ *
+ * Why blocks: the thetas are computed a block of candidates at a time (ExpBlock), and so are the
+ * weights, in plain loops that the compiler vectorizes (weigh must be branch-free arithmetic; it
+ * also runs on candidates beyond the cut-off, whose weights are then dropped). A walker with
+ * runs (the bucket grids') hands over consecutive coordinates and indices, computed on as they
+ * lie, and a left-out candidate gets weight 0, which the sum adds without a branch and without
+ * changing a bit (x + 0 = x; within the cut-off theta >= e^-9, so every kept weight is
+ * positive). The sum is kept in a register within a block: in f's captured variable it was
+ * stored and reloaded at every candidate. Any other walker's candidates within the cut-off are
+ * copied into a block first.
+ */
+template<typename Candidates, typename Weigh, typename F>
+double ForEachWeight(const double* c, std::int64_t self, const Candidates& candidates, double h,
+  Weigh&& weigh, F&& f, double sum = 0.0)
+{
+  constexpr std::int64_t block = 64;
+  const double scale = -16.0 / (h * h);
+  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
+  double r2s[block];
+  double weight[block];
+  if constexpr (HasRuns<Candidates>::value)
+  {
+    candidates.Runs(
+      [&](std::int64_t begin, std::int64_t end, const double* xyz)
+      {
+        for (std::int64_t start = begin; start < end; start += block, xyz += 3 * block)
+        {
+          const std::int64_t count = std::min(block, end - start);
+          for (std::int64_t b = 0; b < count; ++b)
+          {
+            r2s[b] = Distance2(c, xyz + 3 * b);
+            // A candidate's distance is below the walk's radius times sqrt(3), so the argument
+            // stays far inside ExpBlock's range.
+            weight[b] = scale * r2s[b];
+          }
+          ExpBlock(weight, weight, static_cast<std::size_t>(count));
+          for (std::int64_t b = 0; b < count; ++b)
+          {
+            weight[b] = weigh(weight[b], r2s[b], start + b);
+          }
+          for (std::int64_t b = 0; b < count; ++b)
+          {
+            weight[b] = r2s[b] < cutoff2 ? weight[b] : 0.0;
+          }
+          if (self >= start && self < start + count)
+          {
+            weight[self - start] = 0.0;
+          }
+          double running = sum;
+          for (std::int64_t b = 0; b < count; ++b)
+          {
+            running += weight[b];
+            if (weight[b] > 0.0)
+            {
+              f(start + b, xyz + 3 * b, weight[b]);
+            }
+          }
+          sum = running;
+        }
+      });
+  }
+  else
+  {
+    std::int64_t index[block];
+    const double* point[block];
+    std::int64_t count = 0;
+    const auto flush = [&]
+    {
+      if (count == 0)
+      {
+        return;
+      }
+      // Within the cut-off the arguments lie in (-9, 0].
+      ExpBlock(weight, weight, static_cast<std::size_t>(count));
+      double running = sum;
+      for (std::int64_t b = 0; b < count; ++b)
+      {
+        weight[b] = weigh(weight[b], r2s[b], index[b]);
+        running += weight[b];
+        f(index[b], point[b], weight[b]);
+      }
+      sum = running;
+      count = 0;
+    };
+    candidates(
+      [&](std::int64_t l, const double* p)
+      {
+        const double r2 = Distance2(c, p);
+        if (r2 < cutoff2 && l != self)
+        {
+          index[count] = l;
+          point[count] = p;
+          r2s[count] = r2;
+          weight[count] = scale * r2;
+          if (++count == block)
+          {
+            flush();
+          }
+        }
+      });
+    flush();
+  }
+  return sum;
+}
+
+/// The weigh of ForEachWeight that keeps theta.
+struct Theta
+{
+  double operator()(double theta, double, std::int64_t) const { return theta; }
+};
+} // namespace detail
+
 /**
  * Density 1 + sum theta(|c - c_l|) over the candidates l other than `self` closer than
  * WLOPCutoff(h) to c. Serves both v_j (over the input points) and w_q (over the particles).
@@ -105,21 +248,9 @@ template<typename Candidates, typename Term>
 double WLOPDensity(
   const double* c, std::int64_t self, const Candidates& candidates, double h, Term&& term)
 {
-  const double scale = -16.0 / (h * h);
-  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
-  double density = 1.0;
-  candidates(
-    [&](std::int64_t l, const double* p)
-    {
-      const double r2 = detail::Distance2(c, p);
-      if (r2 < cutoff2 && l != self)
-      {
-        const double theta = std::exp(scale * r2);
-        density += theta;
-        term(l, theta);
-      }
-    });
-  return density;
+  return detail::ForEachWeight(
+    c, self, candidates, h, detail::Theta{},
+    [&](std::int64_t l, const double*, double theta) { term(l, theta); }, 1.0);
 }
 
 /**
@@ -147,26 +278,16 @@ template<typename Candidates>
 bool WLOPAttraction(const double x[3], const Candidates& candidates, const double* density,
   double h, double result[3])
 {
-  const double scale = -16.0 / (h * h);
-  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   const double rMin = WLOPMinimumDistanceFraction * h;
   double sum[3] = { 0.0, 0.0, 0.0 };
-  double weightSum = 0.0;
-  candidates(
-    [&](std::int64_t j, const double* p)
+  const auto weigh = [&](double theta, double r2, std::int64_t j)
+  { return theta / ((density ? density[j] : 1.0) * std::max(std::sqrt(r2), rMin)); };
+  const double weightSum = detail::ForEachWeight(x, -1, candidates, h, weigh,
+    [&](std::int64_t, const double* p, double weight)
     {
-      const double r2 = detail::Distance2(x, p);
-      if (r2 >= cutoff2)
-      {
-        return;
-      }
-      const double r = std::max(std::sqrt(r2), rMin);
-      const double v = density ? density[j] : 1.0;
-      const double weight = std::exp(scale * r2) / (v * r);
       sum[0] += weight * p[0];
       sum[1] += weight * p[1];
       sum[2] += weight * p[2];
-      weightSum += weight;
     });
   for (int c = 0; c < 3; ++c)
   {
@@ -218,19 +339,10 @@ template<typename Candidates>
 bool WLOPRepulsion(const double x[3], std::int64_t self, const Candidates& candidates,
   const double* density, double h, double mu, double result[3])
 {
-  const double scale = -16.0 / (h * h);
-  const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   const auto walk = [&](auto&& f)
   {
-    candidates(
-      [&](std::int64_t q, const double* xq)
-      {
-        const double r2 = detail::Distance2(x, xq);
-        if (r2 < cutoff2 && q != self)
-        {
-          f(q, xq, std::exp(scale * r2));
-        }
-      });
+    detail::ForEachWeight(x, self, candidates, h, detail::Theta{},
+      [&](std::int64_t q, const double* xq, double theta) { f(q, xq, theta); });
   };
   return WLOPRepulsion(x, self, WLOPThetaPairs<decltype(walk)>{ walk }, density, h, mu, result);
 }

@@ -12,6 +12,7 @@ set(pcc_tests
   TestConsolidationOutliers
   TestConsolidationSelection
   TestDepthRaster
+  TestExp
   TestInterpolatoryUpsampling
   TestIterativeConsolidation
   TestMeanShiftOutlierRemoval
