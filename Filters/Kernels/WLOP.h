@@ -136,6 +136,9 @@ double ForEachWeight(const double* c, std::int64_t self, const Candidates& candi
   Weigh&& weigh, F&& f, double sum = 0.0)
 {
   constexpr std::int64_t block = 64;
+  // Runs shorter than this (the particle grids' hold one or two points) take ExpOf inline: an
+  // ExpBlock call each made the repulsion's densities slower than with std::exp.
+  constexpr std::int64_t shortRun = 8;
   const double scale = -16.0 / (h * h);
   const double cutoff2 = WLOPCutoff(h) * WLOPCutoff(h);
   double r2s[block];
@@ -155,7 +158,17 @@ double ForEachWeight(const double* c, std::int64_t self, const Candidates& candi
             // stays far inside ExpBlock's range.
             weight[b] = scale * r2s[b];
           }
-          ExpBlock(weight, weight, static_cast<std::size_t>(count));
+          if (count >= shortRun)
+          {
+            ExpBlock(weight, weight, static_cast<std::size_t>(count));
+          }
+          else
+          {
+            for (std::int64_t b = 0; b < count; ++b)
+            {
+              weight[b] = ExpOf(weight[b]);
+            }
+          }
           for (std::int64_t b = 0; b < count; ++b)
           {
             weight[b] = weigh(weight[b], r2s[b], start + b);
