@@ -255,7 +255,6 @@ int vtkAPSSRepulsion::RequestData(
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
     const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
-    const double cutoff2 = cutoff * cutoff;
     // The movable particles in sorted order: the loops over them share the work evenly between
     // the threads (a later pass moves a few clusters of particles around the fronts, and an
     // even split of all the particles gave the threads uneven shares of them: 2-3 % of the
@@ -269,6 +268,21 @@ int vtkAPSSRepulsion::RequestData(
       }
     }
     const vtkIdType numberOfMovers = static_cast<vtkIdType>(movers.size());
+    // The movers' densities first, keeping their terms; the other particles' densities are
+    // needed only where a mover has them among its terms (their order is a step's only input).
+    vtkSMPTools::For(0, numberOfMovers,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType v = begin; v < end; ++v)
+        {
+          const vtkIdType s = movers[v];
+          const double* x = &grid.Coordinates[3 * s];
+          std::vector<std::pair<std::int64_t, double>>& own = pairs[grid.Ids[s]];
+          own.clear();
+          density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h,
+            [&](std::int64_t q, double theta) { own.emplace_back(q, theta); });
+        }
+      });
     if (needed)
     {
       vtkSMPTools::For(0, n,
@@ -284,15 +298,10 @@ int vtkAPSSRepulsion::RequestData(
         {
           for (vtkIdType v = begin; v < end; ++v)
           {
-            const double* x = &grid.Coordinates[3 * movers[v]];
-            grid.Near(x, cutoff)(
-              [&](std::int64_t q, const double* p)
-              {
-                if (pcc::detail::Distance2(x, p) < cutoff2)
-                {
-                  needed[q].store(1, std::memory_order_relaxed);
-                }
-              });
+            for (const auto& pair : pairs[grid.Ids[movers[v]]])
+            {
+              needed[pair.first].store(1, std::memory_order_relaxed);
+            }
           }
         });
     }
@@ -304,14 +313,7 @@ int vtkAPSSRepulsion::RequestData(
           const vtkIdType i = grid.Ids[s];
           std::copy_n(&normals[3 * i], 3, &sortedNormals[3 * s]);
           const double* x = &grid.Coordinates[3 * s];
-          if (alive[i] && !frozen[i])
-          {
-            std::vector<std::pair<std::int64_t, double>>& own = pairs[i];
-            own.clear();
-            density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h,
-              [&](std::int64_t q, double theta) { own.emplace_back(q, theta); });
-          }
-          else if (!needed || needed[s].load(std::memory_order_relaxed))
+          if (!(alive[i] && !frozen[i]) && (!needed || needed[s].load(std::memory_order_relaxed)))
           {
             density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h);
           }

@@ -200,7 +200,10 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // between steps: 7 passes, residue 0.21 %, accuracy mean 0.050 %, completeness 97.6 %, hole fill
 // 88.6 %, NN CV 0.172 (seeds 5 / 7: 0.53 / 0.23 %). With the second projection only where the
 // first moved by more than 1e-3 h: 6 passes, residue 0.20 %, accuracy mean 0.052 %, completeness
-// 97.3 %, hole fill 87.3 %, NN CV 0.171 (seeds 5 / 7: 0.28 / 0.15 %).
+// 97.3 %, hole fill 87.3 %, NN CV 0.171 (seeds 5 / 7: 0.28 / 0.15 %). With WLOP's thetas from
+// ExpBlock (within 2 ulp of glibc's exp; other roundings only): 6 passes, residue 0.28 %,
+// accuracy mean 0.052 %, completeness 97.2 %, hole fill 86.9 %, NN CV 0.172 (seeds 5 / 7: 0.33 /
+// 0.16 %).
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
