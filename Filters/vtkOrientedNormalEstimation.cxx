@@ -185,25 +185,32 @@ struct EstimateNormals
 // Where the k-nearest searches start: 1.25 x the median distance to the k-th nearest point over a
 // fixed sample of the points (a pure function of the input), so that most points need a single
 // query; a thousandth of the bounding-box diagonal when that is 0 (the sample sits on
-// duplicates).
-double StartingRadius(vtkPointSet* input, vtkStaticPointLocator* locator, int k)
+// duplicates). The sample's k nearest come from a grid of about one point per bucket of the
+// bounding box (BucketedPoints::Nearest gives the same k nearest for any grid), in parallel:
+// with vtkStaticPointLocator's FindClosestNPoints on one thread this was half the normals' time
+// in the consolidation (the bench scan, 8 passes: 0.92-1.00 -> 0.43-0.52 s at 2 threads, 1.18 ->
+// 0.74 s at 1; the same output).
+double StartingRadius(const std::vector<double>& points, int k, double diagonal)
 {
-  const vtkIdType n = input->GetNumberOfPoints();
+  const vtkIdType n = static_cast<vtkIdType>(points.size() / 3);
   const vtkIdType samples = std::min(n, RadiusSamples);
-  std::vector<double> distances;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType s = 0; s < samples; ++s)
-  {
-    double x[3];
-    double y[3];
-    input->GetPoint(s * n / samples, x);
-    locator->FindClosestNPoints(k + 1, x, ids);
-    input->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), y);
-    distances.push_back(std::sqrt(vtkMath::Distance2BetweenPoints(x, y)));
-  }
+  const pcc::BucketedPoints coarse =
+    vtkPointCloudUtilities::BucketPoints(points, diagonal / std::cbrt(static_cast<double>(n)));
+  std::vector<double> distances(static_cast<std::size_t>(samples));
+  vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
+  vtkSMPTools::For(0, samples,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<std::pair<double, std::int64_t>>& nearest = localNearest.Local();
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        coarse.Nearest(
+          &points[3 * (s * n / samples)], static_cast<std::size_t>(k + 1), 0.0, nearest);
+        distances[s] = std::sqrt(nearest.back().first);
+      }
+    });
   const double median = pcc::Median(distances);
-  return median > 0.0 ? 1.25 * median
-                      : 1e-3 * vtkPointCloudUtilities::GetBoundingBoxDiagonal(input);
+  return median > 0.0 ? 1.25 * median : 1e-3 * diagonal;
 }
 
 } // namespace
@@ -334,15 +341,16 @@ int vtkOrientedNormalEstimation::RequestData(
   // --- Neighbours, PCA normals, projections.
   const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
   this->ComputedNumberOfNeighbors = k;
-  vtkSmartPointer<vtkStaticPointLocator> locator = vtkSmartPointer<vtkStaticPointLocator>::New();
-  locator->SetDataSet(input);
-  locator->BuildLocator();
-  const double searchRadius = StartingRadius(input, locator, k);
+  const double searchRadius =
+    StartingRadius(points, k, vtkPointCloudUtilities::GetBoundingBoxDiagonal(input));
   // Buckets of the starting radius: a k-nearest walk reads about 3 x 3 rows of them.
   const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(points, searchRadius);
-  if (this->Radius <= 0.0)
+  vtkSmartPointer<vtkStaticPointLocator> locator;
+  if (this->Radius > 0.0)
   {
-    locator = nullptr;
+    locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+    locator->SetDataSet(input);
+    locator->BuildLocator();
   }
 
   pcc::NeighborGraph graph;
