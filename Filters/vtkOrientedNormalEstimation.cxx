@@ -41,9 +41,6 @@ constexpr double PCAProgress = 0.5;
 // Blocks of points between two progress reports of the PCA.
 constexpr int ProgressBlocks = 20;
 
-// Points sampled to choose the starting radius of the k-nearest search.
-constexpr vtkIdType RadiusSamples = 1000;
-
 // Nearest neighbours (besides the point) of the near plane of FitSheet: the level of one-sided
 // projections and the second start of the two-sided search.
 constexpr std::size_t NearNeighbors = 7;
@@ -182,37 +179,6 @@ struct EstimateNormals
   void Reduce() {}
 };
 
-// Where the k-nearest searches start: 1.25 x the median distance to the k-th nearest point over a
-// fixed sample of the points (a pure function of the input), so that most points need a single
-// query; a thousandth of the bounding-box diagonal when that is 0 (the sample sits on
-// duplicates). The sample's k nearest come from a grid of about one point per bucket of the
-// bounding box (BucketedPoints::Nearest gives the same k nearest for any grid), in parallel:
-// with vtkStaticPointLocator's FindClosestNPoints on one thread this was half the normals' time
-// in the consolidation (the bench scan, 8 passes: 0.92-1.00 -> 0.43-0.52 s at 2 threads, 1.18 ->
-// 0.74 s at 1; the same output).
-double StartingRadius(const std::vector<double>& points, int k, double diagonal)
-{
-  const vtkIdType n = static_cast<vtkIdType>(points.size() / 3);
-  const vtkIdType samples = std::min(n, RadiusSamples);
-  const pcc::BucketedPoints coarse =
-    vtkPointCloudUtilities::BucketPoints(points, diagonal / std::cbrt(static_cast<double>(n)));
-  std::vector<double> distances(static_cast<std::size_t>(samples));
-  vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
-  vtkSMPTools::For(0, samples,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      std::vector<std::pair<double, std::int64_t>>& nearest = localNearest.Local();
-      for (vtkIdType s = begin; s < end; ++s)
-      {
-        coarse.Nearest(
-          &points[3 * (s * n / samples)], static_cast<std::size_t>(k + 1), 0.0, nearest);
-        distances[s] = std::sqrt(nearest.back().first);
-      }
-    });
-  const double median = pcc::Median(distances);
-  return median > 0.0 ? 1.25 * median : 1e-3 * diagonal;
-}
-
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -341,8 +307,8 @@ int vtkOrientedNormalEstimation::RequestData(
   // --- Neighbours, PCA normals, projections.
   const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));
   this->ComputedNumberOfNeighbors = k;
-  const double searchRadius =
-    StartingRadius(points, k, vtkPointCloudUtilities::GetBoundingBoxDiagonal(input));
+  const double searchRadius = vtkPointCloudUtilities::KNearestStartingRadius(
+    points, k, vtkPointCloudUtilities::GetBoundingBoxDiagonal(input));
   // Buckets of the starting radius: a k-nearest walk reads about 3 x 3 rows of them.
   const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(points, searchRadius);
   vtkSmartPointer<vtkStaticPointLocator> locator;

@@ -344,6 +344,29 @@ double vtkPointCloudUtilities::ComputeAverageSpacing(std::vector<double>& xyz, i
   return pcc::Mean(spacing);
 }
 
+double vtkPointCloudUtilities::KNearestStartingRadius(
+  const std::vector<double>& xyz, int k, double diagonal)
+{
+  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+  const vtkIdType samples = std::min<vtkIdType>(n, 1000);
+  const pcc::BucketedPoints coarse =
+    BucketPoints(xyz, diagonal / std::cbrt(static_cast<double>(std::max<vtkIdType>(n, 1))));
+  std::vector<double> distances(static_cast<std::size_t>(samples));
+  vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
+  vtkSMPTools::For(0, samples,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<std::pair<double, std::int64_t>>& nearest = localNearest.Local();
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        coarse.Nearest(&xyz[3 * (s * n / samples)], static_cast<std::size_t>(k + 1), 0.0, nearest);
+        distances[s] = nearest.empty() ? 0.0 : std::sqrt(nearest.back().first);
+      }
+    });
+  const double median = distances.empty() ? 0.0 : pcc::Median(distances);
+  return median > 0.0 ? 1.25 * median : 1e-3 * diagonal;
+}
+
 pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
   const std::vector<double>& xyz, double size)
 {

@@ -149,6 +149,18 @@ public:
    * one empty bucket.
    */
   static pcc::BucketedPoints BucketPoints(const std::vector<double>& xyz, double size);
+
+  /**
+   * Where k-nearest searches of the points `xyz` (at least k + 1) start
+   * (BucketedPoints::Nearest; a grid for them has buckets of this size): 1.25 x the median, over
+   * 1000 points evenly spread in id order (all of them if fewer), of the distance to their
+   * (k + 1)-th nearest point, the point itself included; `diagonal` / 1000 when that is 0 (the
+   * sample sits on duplicates). A pure function of the points. Threaded: the sample's searches
+   * walk a grid of about one point per bucket of the bounding box (the k nearest do not depend
+   * on the grid); vtkStaticPointLocator's FindClosestNPoints on one thread was half of the
+   * normals' time in a consolidation.
+   */
+  static double KNearestStartingRadius(const std::vector<double>& xyz, int k, double diagonal);
 #endif
 
   /**

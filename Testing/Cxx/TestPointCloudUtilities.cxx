@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -160,4 +161,26 @@ TEST(PointCloudUtilities, BucketPointsOfNoPointsIsOneEmptyBucket)
   const double x[3] = { 0.0, 0.0, 0.0 };
   grid.Near(x, 1.0)([&](std::int64_t, const double*) { ++visited; });
   EXPECT_EQ(visited, 0);
+}
+
+// A square lattice of spacing 0.5: every interior point has 4 neighbours at 0.5, 4 at 0.5 sqrt(2)
+// and 4 at 1, so the 5th / 9th / 13th nearest (the point itself first) lie at those distances,
+// and 1.25 x their median over the sample is the radius (the sample's border points, about 4 %,
+// have fewer close neighbours but cannot move a median). All points on one spot: the fallback.
+TEST(PointCloudUtilities, KNearestStartingRadiusOnALattice)
+{
+  std::vector<double> lattice;
+  for (int i = 0; i < 100; ++i)
+  {
+    for (int j = 0; j < 100; ++j)
+    {
+      lattice.insert(lattice.end(), { 0.5 * i, 0.5 * j, 0.0 });
+    }
+  }
+  EXPECT_DOUBLE_EQ(vtkPointCloudUtilities::KNearestStartingRadius(lattice, 4, 70.0), 1.25 * 0.5);
+  EXPECT_DOUBLE_EQ(
+    vtkPointCloudUtilities::KNearestStartingRadius(lattice, 8, 70.0), 1.25 * 0.5 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(vtkPointCloudUtilities::KNearestStartingRadius(lattice, 12, 70.0), 1.25);
+  const std::vector<double> spot(3 * 50, 2.0);
+  EXPECT_DOUBLE_EQ(vtkPointCloudUtilities::KNearestStartingRadius(spot, 4, 70.0), 0.07);
 }
