@@ -154,9 +154,12 @@ double ForEachWeight(const double* c, std::int64_t self, const Candidates& candi
           for (std::int64_t b = 0; b < count; ++b)
           {
             r2s[b] = Distance2(c, xyz + 3 * b);
-            // A candidate's distance is below the walk's radius times sqrt(3), so the argument
-            // stays far inside ExpBlock's range.
-            weight[b] = scale * r2s[b];
+          }
+          for (std::int64_t b = 0; b < count; ++b)
+          {
+            // Clamped to the cut-off (whose candidates are dropped below), the argument lies in
+            // [-9, 0], inside ExpBlock's range, for a walk of any radius.
+            weight[b] = scale * (r2s[b] < cutoff2 ? r2s[b] : cutoff2);
           }
           if (count >= shortRun)
           {
