@@ -48,13 +48,10 @@ inline double WLOPCutoff(double h)
   return WLOPCutoffFraction * h;
 }
 
-/// theta(r) = exp(-16 r^2 / h^2), h > 0, r < 6.6 h (ExpBlock's range), as the kernels compute it.
+/// theta(r) = exp(-16 r^2 / h^2), h > 0, r < 6.6 h (ExpOf's range), as the kernels compute it.
 inline double WLOPTheta(double r, double h)
 {
-  const double argument = -16.0 * r * r / (h * h);
-  double theta;
-  ExpBlock(&argument, &theta, 1);
-  return theta;
+  return ExpOf(-16.0 * r * r / (h * h));
 }
 
 namespace detail
