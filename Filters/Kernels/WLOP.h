@@ -143,10 +143,11 @@ double ForEachWeight(const double* c, std::int64_t self, const Candidates& candi
   if constexpr (HasRuns<Candidates>::value)
   {
     candidates.Runs(
-      [&](std::int64_t begin, std::int64_t end, const double* xyz)
+      [&](std::int64_t begin, std::int64_t end, const double* first)
       {
-        for (std::int64_t start = begin; start < end; start += block, xyz += 3 * block)
+        for (std::int64_t start = begin; start < end; start += block)
         {
+          const double* xyz = first + 3 * (start - begin);
           const std::int64_t count = std::min(block, end - start);
           for (std::int64_t b = 0; b < count; ++b)
           {
