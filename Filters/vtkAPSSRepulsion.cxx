@@ -268,8 +268,8 @@ int vtkAPSSRepulsion::RequestData(
       }
     }
     const vtkIdType numberOfMovers = static_cast<vtkIdType>(movers.size());
-    // The movers' densities first, keeping their terms; the other particles' densities are
-    // needed only where a mover has them among its terms (their order is a step's only input).
+    // The movers' densities first, keeping their terms; then the other particles' densities,
+    // only those that a mover's terms name (a step reads the densities of its terms alone).
     vtkSMPTools::For(0, numberOfMovers,
       [&](vtkIdType begin, vtkIdType end)
       {

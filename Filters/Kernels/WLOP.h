@@ -119,8 +119,9 @@ struct HasRuns<Candidates,
  * f(l, xyz pointer, w_l). Returns `sum` plus the weights, added in that order.
  *
  * Why blocks: the thetas are computed a block of candidates at a time (ExpBlock), and so are the
- * weights, in plain loops that the compiler vectorizes (weigh must be branch-free arithmetic; it
- * also runs on candidates beyond the cut-off, whose weights are then dropped). A walker with
+ * weights, in plain loops that the compiler vectorizes (weigh must be branch-free arithmetic,
+ * positive for a positive theta; it also runs on candidates beyond the cut-off, whose weights
+ * are then dropped). A walker with
  * runs (the bucket grids') hands over consecutive coordinates and indices, computed on as they
  * lie, and a left-out candidate gets weight 0, which the sum adds without a branch and without
  * changing a bit (x + 0 = x; within the cut-off theta >= e^-9, so every kept weight is
