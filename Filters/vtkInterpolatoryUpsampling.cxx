@@ -28,7 +28,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
@@ -77,6 +76,45 @@ double Distance2(const double* a, const double* b)
 Eigen::Vector3d Vector(const double* x)
 {
   return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+// std::sort of `v`, its chunks sorted in parallel and then merged pairwise: with the STDThread
+// backend vtkSMPTools::Sort is std::sort on one thread, and the two sorts of a round ran on one
+// thread while the other waited. The elements here are unique, so the result is std::sort's, for
+// any thread count.
+template<typename T>
+void SortInParallel(std::vector<T>& v)
+{
+  const std::size_t n = v.size();
+  const std::size_t chunks = n < 65536
+    ? 1
+    : static_cast<std::size_t>(
+        std::min(8, std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
+  const auto bound = [&](std::size_t c)
+  { return v.begin() + static_cast<std::ptrdiff_t>(c * n / chunks); };
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        std::sort(bound(c), bound(c + 1));
+      }
+    });
+  for (std::size_t width = 1; width < chunks; width *= 2)
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>((chunks + 2 * width - 1) / (2 * width)), 1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType pair = begin; pair < end; ++pair)
+        {
+          const std::size_t c = static_cast<std::size_t>(pair) * 2 * width;
+          if (c + width < chunks)
+          {
+            std::inplace_merge(bound(c), bound(c + width), bound(std::min(c + 2 * width, chunks)));
+          }
+        }
+      });
+  }
 }
 
 } // namespace
@@ -354,14 +392,18 @@ int vtkInterpolatoryUpsampling::RequestData(
     // Acceptance order: farthest from the existing points first, ties by slot. A total order,
     // so the sorted sequence is unique.
     const vtkIdType numberOfProposals = static_cast<vtkIdType>(proposals.size());
+    std::vector<std::pair<double, vtkIdType>> keys(proposals.size());
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      keys[r] = { -proposals[r].Nearest, r };
+    }
+    SortInParallel(keys);
     std::vector<vtkIdType> order(proposals.size());
-    std::iota(order.begin(), order.end(), vtkIdType(0));
-    vtkSMPTools::Sort(order.begin(), order.end(),
-      [&](vtkIdType a, vtkIdType b)
-      {
-        return proposals[a].Nearest > proposals[b].Nearest ||
-          (proposals[a].Nearest == proposals[b].Nearest && a < b);
-      });
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      order[r] = keys[r].second;
+    }
+    std::vector<std::pair<double, vtkIdType>>().swap(keys);
     std::vector<double> ranked(3 * proposals.size());
     for (vtkIdType r = 0; r < numberOfProposals; ++r)
     {
@@ -401,7 +443,7 @@ int vtkInterpolatoryUpsampling::RequestData(
       conflicts.insert(conflicts.end(), local.begin(), local.end());
       std::vector<std::pair<vtkIdType, vtkIdType>>().swap(local);
     }
-    vtkSMPTools::Sort(conflicts.begin(), conflicts.end());
+    SortInParallel(conflicts);
 
     // Greedy acceptance in rank order: a proposal is kept unless one ranked before it and
     // closer than the minimum spacing was kept.
