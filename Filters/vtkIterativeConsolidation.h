@@ -11,7 +11,9 @@
  *    that is a particle, carried into a gap by the repulsion, makes that particle Alive instead of
  *    a copy). Of the particles it keeps, those within WakeFactor x h of a point merged in the
  *    previous pass are Alive again (the front of the extrapolation); the others stay and repel;
- * 2. pass 0 only, with EnableOutlierRemoval: the mean-shift outlier test on the particles
+ * 2. pass 0 only, with EnableOutlierRemoval: before step 1, the isolated points of P (fewer than 3
+ *    others within about 5 x the median distance to the 8th nearest point) leave it; then the
+ *    mean-shift outlier test on the particles
  *    (vtkMeanShiftOutlierRemoval), then every point of P farther than h from the up-sampled clean
  *    particles leaves P (vtkConsolidationSelection, RemoveFar);
  * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST, with the quadric fit,
@@ -37,7 +39,7 @@
  * kept) plus the merged points, with Inserted and Iteration (-1 for input points). Output 1: the
  * final particles with Normals, Alive and Frozen.
  *
- * Every length is automatic unless set: h = SupportRadius or WLOP's 2 Lavg of pass 0, used by
+ * Every length is automatic unless set: h = SupportRadius or 2.25 Lavg of pass 0's WLOP, used by
  * every stage of every pass; the computed values and per-pass counts are reported (Get...() and
  * the field data of output 0: PassParticles, PassAlive, PassOutliersRemoved, PassPointsRemoved,
  * PassInserted, PassMerged, PassSeconds, and StageSeconds with one component per stage).
@@ -107,7 +109,7 @@ public:
 
   ///@{
   /**
-   * Support radius h (world units); 0 = automatic, 2 Lavg of the pass-0 particles. Default 0.
+   * Support radius h (world units); 0 = automatic, 2.25 Lavg of the pass-0 particles. Default 0.
    */
   vtkSetClampMacro(SupportRadius, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SupportRadius, double);
@@ -126,8 +128,8 @@ public:
 
   ///@{
   /**
-   * Run the mean-shift outlier test and the selection that removes outliers from P in pass 0.
-   * Default on.
+   * Run the isolated-point removal, the mean-shift outlier test and the selection that removes
+   * outliers from P in pass 0. Default on.
    */
   vtkSetMacro(EnableOutlierRemoval, vtkTypeBool);
   vtkGetMacro(EnableOutlierRemoval, vtkTypeBool);

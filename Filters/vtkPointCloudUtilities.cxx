@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -365,6 +366,40 @@ double vtkPointCloudUtilities::KNearestStartingRadius(
     });
   const double median = distances.empty() ? 0.0 : pcc::Median(distances);
   return median > 0.0 ? 1.25 * median : 1e-3 * diagonal;
+}
+
+std::vector<int> vtkPointCloudUtilities::CountNeighbors(
+  const std::vector<double>& xyz, double radius, int cap)
+{
+  std::vector<int> counts(xyz.size() / 3, 1);
+  if (!(radius > 0.0))
+  {
+    return counts;
+  }
+  const pcc::BucketedPoints grid = BucketPoints(xyz, 0.5 * radius);
+  const double r2 = radius * radius;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(counts.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        const double* p = &grid.Coordinates[3 * s];
+        int near = 0;
+        grid.Near(p, radius).Runs(
+          [&](std::int64_t first, std::int64_t last, const double* q)
+          {
+            for (std::int64_t t = first; t < last && near < cap; ++t, q += 3)
+            {
+              const double dx = p[0] - q[0];
+              const double dy = p[1] - q[1];
+              const double dz = p[2] - q[2];
+              near += dx * dx + dy * dy + dz * dz < r2;
+            }
+          });
+        counts[grid.Ids[s]] = near;
+      }
+    });
+  return counts;
 }
 
 pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(

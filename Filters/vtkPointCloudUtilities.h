@@ -16,6 +16,7 @@
 
 #include "vtkSmartPointer.h" // For the wrapped coordinates
 
+#include <limits>
 #include <string>  // For std::string
 #include <utility> // For std::pair
 #include <vector>  // For coordinate arrays
@@ -161,6 +162,14 @@ public:
    * normals' time in a consolidation.
    */
   static double KNearestStartingRadius(const std::vector<double>& xyz, int k, double diagonal);
+
+  /**
+   * The number of points of `xyz` closer than `radius` to each point, the point itself included,
+   * by input id, counted up to `cap` (a walk stops there: a test of "at least cap" need not count
+   * a dense neighbourhood). Threaded: a walk of a grid of buckets of radius / 2.
+   */
+  static std::vector<int> CountNeighbors(
+    const std::vector<double>& xyz, double radius, int cap = std::numeric_limits<int>::max());
 #endif
 
   /**

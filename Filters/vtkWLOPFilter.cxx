@@ -173,24 +173,7 @@ int vtkWLOPFilter::RequestData(
       std::vector<double> uniform = Gather(points, ids);
       const int k = static_cast<int>(std::min<vtkIdType>(AverageSpacingNeighbors, count - 1));
       const double radius = 0.5 * vtkPointCloudUtilities::ComputeAverageSpacing(uniform, k);
-      std::vector<double> crowding(static_cast<std::size_t>(numberOfPoints), 1.0);
-      if (radius > 0.0)
-      {
-        const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(points, 0.5 * radius);
-        const double r2 = radius * radius;
-        vtkSMPTools::For(0, numberOfPoints,
-          [&](vtkIdType begin, vtkIdType end)
-          {
-            for (vtkIdType s = begin; s < end; ++s)
-            {
-              const double* p = &grid.Coordinates[3 * s];
-              int near = 0;
-              grid.Near(p, radius)(
-                [&](std::int64_t, const double* q) { near += pcc::detail::Distance2(p, q) < r2; });
-              crowding[grid.Ids[s]] = near; // at least the point itself
-            }
-          });
-      }
+      const std::vector<int> crowding = vtkPointCloudUtilities::CountNeighbors(points, radius);
       ids = Draw(numberOfPoints, count, seed, [&](vtkIdType j) { return crowding[j]; });
     }
     vtkDataArray* frozenArray = input->GetPointData()->GetArray("Frozen");

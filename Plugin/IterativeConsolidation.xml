@@ -61,8 +61,9 @@
       <IntVectorProperty name="EnableOutlierRemoval" command="SetEnableOutlierRemoval" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Run the mean-shift outlier test on the first pass's particles and drop the input points far
-          from the clean ones. Turn off for a scan known to be clean (a little faster).
+          Drop isolated input points, run the mean-shift outlier test on the first pass's particles
+          and drop the input points far from the clean ones. Turn off for a scan known to be clean
+          (a little faster).
         </Documentation>
       </IntVectorProperty>
 
@@ -118,7 +119,7 @@
       <DoubleVectorProperty name="SupportRadius" command="SetSupportRadius" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Support radius h in world units, used by every stage of every pass; 0 = automatic, twice the
+          Support radius h in world units, used by every stage of every pass; 0 = automatic, 2.25 x the
           mean distance Lavg of a first-pass particle to its 20 nearest particles. Larger smooths more
           and fills faster; smaller keeps sharper detail.
         </Documentation>
