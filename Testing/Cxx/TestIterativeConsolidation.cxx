@@ -203,7 +203,10 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // 97.3 %, hole fill 87.3 %, NN CV 0.171 (seeds 5 / 7: 0.28 / 0.15 %). With WLOP's thetas from
 // ExpBlock (within 2 ulp of glibc's exp; other roundings only): 6 passes, residue 0.28 %,
 // accuracy mean 0.052 %, completeness 97.2 %, hole fill 86.9 %, NN CV 0.172 (seeds 5 / 7: 0.33 /
-// 0.16 %).
+// 0.16 %). With the isolated points removed before WLOP and h = 2.25 Lavg (the outliers had
+// inflated h by 13 %, and the completeness target was met only at that scale: docs/ALGORITHM.md):
+// 7 passes, residue 0.157 %, accuracy mean 0.052 %, completeness 97.8 %, hole fill 88.3 %, NN CV
+// 0.162 (seeds 5 / 7 / 9 / 11: 0.197 / 0.035 / 0.007 / 0.174 %).
 TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -460,6 +463,32 @@ TEST(IterativeConsolidation, FrozenParticlesStayOnTheirPoints)
   consolidation->Update();
   EXPECT_EQ(errors.Count, 1);
   EXPECT_EQ(consolidation->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+// Box outliers must not change the scale: the particles drawn from them are far from any other
+// particle, and with the outlier removal off they raise the automatic h (the mean spacing of the
+// particles); with it on the isolated points leave P before the draw.
+TEST(IterativeConsolidation, OutliersDoNotChangeTheSupportRadius)
+{
+  auto h = [](double outliers, bool removal)
+  {
+    const Scan scan = MakeScan("trefoil", 40000, outliers);
+    vtkNew<vtkIterativeConsolidation> consolidation;
+    consolidation->SetInputData(scan.Points);
+    consolidation->SetEnableOutlierRemoval(removal);
+    consolidation->SetMaximumNumberOfIterations(1);
+    consolidation->SetEnableRepulsion(false);
+    consolidation->Update();
+    return consolidation->GetComputedSupportRadius();
+  };
+  const double clean = h(0.0, true);
+  const double kept = h(0.02, false);
+  const double removed = h(0.02, true);
+  std::cout << "h: clean " << clean << ", 2 % outliers kept " << kept << ", removed " << removed
+            << "\n";
+  ASSERT_GT(clean, 0.0);
+  EXPECT_GT(kept, 1.05 * clean) << "the outliers must inflate h when they are not removed";
+  EXPECT_NEAR(removed, clean, 0.01 * clean);
 }
 
 TEST(IterativeConsolidation, SameOutputForOneAndTwoThreads)

@@ -184,3 +184,31 @@ TEST(PointCloudUtilities, KNearestStartingRadiusOnALattice)
   const std::vector<double> spot(3 * 50, 2.0);
   EXPECT_DOUBLE_EQ(vtkPointCloudUtilities::KNearestStartingRadius(spot, 4, 70.0), 0.07);
 }
+
+TEST(PointCloudUtilities, CountNeighborsOnALattice)
+{
+  // A 10 x 10 x 10 lattice of spacing 1: within 1.5 an inner point has itself, 6 face and 12 edge
+  // neighbours (sqrt 2 = 1.41; the corners' sqrt 3 = 1.73 is out), a corner of the cube 1 + 3 + 3.
+  std::vector<double> lattice;
+  for (int k = 0; k < 10; ++k)
+  {
+    for (int j = 0; j < 10; ++j)
+    {
+      for (int i = 0; i < 10; ++i)
+      {
+        lattice.insert(lattice.end(), { 1.0 * i, 1.0 * j, 1.0 * k });
+      }
+    }
+  }
+  const std::vector<int> counts = vtkPointCloudUtilities::CountNeighbors(lattice, 1.5);
+  ASSERT_EQ(counts.size(), 1000u);
+  EXPECT_EQ(counts[0], 7);
+  EXPECT_EQ(counts[5 + 10 * 5 + 100 * 5], 19);
+  EXPECT_EQ(counts[999], 7);
+  // Capped: no count above the cap, the small ones exact.
+  const std::vector<int> capped = vtkPointCloudUtilities::CountNeighbors(lattice, 1.5, 10);
+  EXPECT_EQ(capped[0], 7);
+  EXPECT_EQ(capped[5 + 10 * 5 + 100 * 5], 10);
+  // A radius of 0 counts the point itself only.
+  EXPECT_EQ(vtkPointCloudUtilities::CountNeighbors(lattice, 0.0)[555], 1);
+}
