@@ -269,13 +269,14 @@ vtkSmartPointer<vtkPolyData> KeepWithinReach(
 }
 
 // A point of P with fewer than IsolationCount points (itself included) within IsolationFactor x
-// KNearestStartingRadius(8) (1.25 x the median distance to the 8th nearest point) is an isolated
-// stray sample: a surface point has about 200 there, so a region loses points only where it is
-// some 30-50 x sparser than the scan's median. They leave P before WLOP, unless Frozen: WLOP's
-// attraction weighs each point by the inverse of its density, so an isolated point counts like
-// hundreds of surface points, and the particles drawn from them (each far from any other particle)
-// inflated the automatic h (2 % box outliers: 0.175 -> 0.198 on the trefoil scan), so the same
-// surface was consolidated at another scale with and without outliers (docs/ALGORITHM.md).
+// KNearestStartingRadius(IsolationNeighbors) (1.25 x the median distance to the 8th nearest point)
+// is an isolated stray sample: a surface point has about 200 there, so a region loses points only
+// where it is some 30-50 x sparser than the scan's median. They leave P before WLOP, unless Frozen:
+// WLOP's attraction weighs each point by the inverse of its density, so an isolated point counts
+// like hundreds of surface points, and the particles drawn from them (each far from any other
+// particle) inflated the automatic h (2 % box outliers: 0.175 -> 0.198 on the trefoil scan), so the
+// same surface was consolidated at another scale with and without outliers (docs/ALGORITHM.md).
+constexpr int IsolationNeighbors = 8;
 constexpr double IsolationFactor = 4.0;
 constexpr int IsolationCount = 4;
 
@@ -294,7 +295,7 @@ vtkSmartPointer<vtkPolyData> RemoveIsolated(vtkPolyData* points, vtkIdType& remo
   const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(points->GetPoints());
   const double radius = IsolationFactor *
     vtkPointCloudUtilities::KNearestStartingRadius(
-      xyz, 8, vtkPointCloudUtilities::GetBoundingBoxDiagonal(points));
+      xyz, IsolationNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(points));
   const std::vector<int> counts =
     vtkPointCloudUtilities::CountNeighbors(xyz, radius, IsolationCount);
   const std::vector<unsigned char> frozen =

@@ -16,7 +16,7 @@
 
 #include "vtkSmartPointer.h" // For the wrapped coordinates
 
-#include <limits>
+#include <limits>  // For CountNeighbors' default cap
 #include <string>  // For std::string
 #include <utility> // For std::pair
 #include <vector>  // For coordinate arrays
