@@ -21,6 +21,7 @@ set(kernel_sources
   Kernels/Exp.cxx
   Kernels/NormalOrientation.cxx)
 set(kernel_headers
+  Kernels/AlgebraicQuadric.h
   Kernels/APSS.h
   Kernels/BucketedPoints.h
   Kernels/DepthRaster.h

@@ -30,7 +30,11 @@
  *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
  * It stops when a pass merges nothing or fewer than StopFraction x |particles| points, or after
  * MaximumNumberOfIterations passes; it warns when the last pass still merged that many (a front
- * still growing: on parts thinner than about 2h it leaves the surface).
+ * still growing: on parts thinner than about 2h it leaves the surface). Then, with
+ * EnableRepulsion, each particle farther than h/2 from the scan moves onto the general quadric
+ * fitted over 4h to the confidence-weighted particles around it (the scanned sides on both banks
+ * of a filled band), where that move is at most h and stays within the reach: the passes'
+ * extrapolation compounds the errors of local fits, one wide fit does not.
  *
  * Output 0 (OutputMode Consolidated, the default): all final particles up-sampled to
  * TargetSpacing (0: automatic, see there), with Normals, Inserted (0 for particles, 1 for refined
@@ -213,7 +217,8 @@ public:
   ///@{
   /**
    * Results of the last update: the particle fraction, h and Lavg, the target spacing used, the
-   * passes run, the particles and input points removed as outliers, and the points merged.
+   * passes run, the particles and input points removed as outliers, the points merged, and the
+   * far particles moved onto the wide quadric after the last pass.
    */
   vtkGetMacro(ComputedParticleFraction, double);
   vtkGetMacro(ComputedSupportRadius, double);
@@ -223,6 +228,7 @@ public:
   vtkGetMacro(NumberOfOutlierParticles, vtkIdType);
   vtkGetMacro(NumberOfOutlierPoints, vtkIdType);
   vtkGetMacro(NumberOfMergedPoints, vtkIdType);
+  vtkGetMacro(NumberOfProjectedParticles, vtkIdType);
   ///@}
 
 protected:
@@ -257,6 +263,7 @@ protected:
   vtkIdType NumberOfOutlierParticles = 0;
   vtkIdType NumberOfOutlierPoints = 0;
   vtkIdType NumberOfMergedPoints = 0;
+  vtkIdType NumberOfProjectedParticles = 0;
 
 private:
   vtkIterativeConsolidation(const vtkIterativeConsolidation&) = delete;

@@ -8,7 +8,9 @@
         pass), the particles get consistently oriented normals, the particles at the border of a hole
         are pushed into it along the algebraic point set surface (repulsion), new points are
         up-sampled on the surface and those that fall where the scan has no point are merged into it.
-        It stops when a pass merges almost nothing or after Maximum Number Of Iterations passes.
+        It stops when a pass merges almost nothing or after Maximum Number Of Iterations passes. Then
+        the particles the passes carried farther than h/2 from the scan move onto a quadric fitted
+        over 4h to the scanned sides around them, which keeps a filled band on the true surface.
 
         Output "Consolidated" (Output Mode Consolidated): denoised, uniform, outlier-free points with
         Normals (active, for Point Gaussian or Glyph representations), Inserted (0 particle, 1 refined
@@ -207,6 +209,14 @@
       <IdTypeVectorProperty name="NumberOfMergedPoints" command="GetNumberOfMergedPoints" information_only="1">
         <SimpleIdTypeInformationHelper/>
         <Documentation>Points the last update merged into the holes, over all passes.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="NumberOfProjectedParticles" command="GetNumberOfProjectedParticles" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>
+          Particles the last update moved, after its last pass, from where the passes had extrapolated
+          them (farther than h/2 from the scan) onto the quadric fitted over 4h to the scanned sides
+          around them (with Enable Repulsion).
+        </Documentation>
       </IdTypeVectorProperty>
 
       <PropertyGroup label="Output">

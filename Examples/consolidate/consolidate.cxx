@@ -138,7 +138,8 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
                      holds as many points as the cleaned input; 1-3x as many come out)
   --fraction F       initial particles as a fraction of the input (default: 5 %, 20 % if small)
   --mu M             repulsion weight in [0, 0.5) (default 0.45)
-  --radius H         support radius in world units (default: 2 x the mean particle spacing)
+  --radius H         support radius in world units (default: 2.25 x the mean spacing of
+                     the drawn particles, after the isolated points are removed)
   --wlop-iterations N       WLOP iterations of the first pass (default 20)
   --repulsion-iterations N  repulsion iterations per pass (default 40)
   --passes N         maximum number of passes (default 10)
@@ -687,6 +688,8 @@ int RunCommand(const Arguments& args)
               << std::setprecision(2) << fd->GetArray("PassSeconds")->GetComponent(pass, 0)
               << std::defaultfloat << "\n";
   }
+  std::cout << "  far particles projected onto the wide quadric: "
+            << consolidation->GetNumberOfProjectedParticles() << "\n";
   vtkSmartPointer<vtkPointCloudQuality> quality;
   if (reference)
   {
@@ -708,6 +711,7 @@ int RunCommand(const Arguments& args)
       .Integer("outlier_particles", consolidation->GetNumberOfOutlierParticles())
       .Integer("outlier_points", consolidation->GetNumberOfOutlierPoints())
       .Integer("merged_points", consolidation->GetNumberOfMergedPoints())
+      .Integer("projected_particles", consolidation->GetNumberOfProjectedParticles())
       .Number("seconds", seconds);
     if (quality)
     {
@@ -792,6 +796,7 @@ int Demo(const Arguments& args)
         .Integer("outlier_particles", consolidation->GetNumberOfOutlierParticles())
         .Integer("outlier_points", consolidation->GetNumberOfOutlierPoints())
         .Integer("merged_points", consolidation->GetNumberOfMergedPoints())
+        .Integer("projected_particles", consolidation->GetNumberOfProjectedParticles())
         .Number("seconds", runSeconds));
   const std::string jsonPath = args.String("json", (dir / "figures.json").string());
   j.Save(jsonPath);

@@ -1,8 +1,11 @@
 // The APSS kernel (Kernels/APSS.h): the closed-form algebraic-sphere fit on exact spheres (any
 // radius and centre, far from the origin too), planes, a noisy sphere and degenerate
 // neighbourhoods, and the projection of off-surface points by iterated fit and project; the
-// height-quadric alternative on a tube, a plane and degenerate neighbourhoods.
+// height-quadric alternative on a tube, a plane and degenerate neighbourhoods; the general
+// algebraic quadric (Kernels/AlgebraicQuadric.h) on a tube seen from two sides, a sphere, a plane
+// and degenerate neighbourhoods.
 #include "Kernels/APSS.h"
+#include "Kernels/AlgebraicQuadric.h"
 #include "Kernels/Random.h"
 #include "Kernels/WLOP.h"
 
@@ -657,4 +660,152 @@ TEST(APSSQuadric, PlaneAndDegenerateNeighbourhoods)
   {
     EXPECT_EQ(y[c], q[c]);
   }
+}
+
+namespace
+{
+// Points of the cylinder of radius 0.25 about the x axis, |x| <= 0.6, seen from above and below
+// only (|sin(phi)| > 0.6: a two-view scan's missed bands at the sides), outward normals;
+// positions and normals perturbed by `noise` and 10 x `noise` (Gaussian).
+OrientedPoints TubeSeenFromTwoSides(double noise, std::uint64_t seed)
+{
+  OrientedPoints cloud;
+  for (int i = -30; i <= 30; ++i)
+  {
+    for (int j = 0; j < 64; ++j)
+    {
+      const double phi = 2.0 * Pi * j / 64.0;
+      if (std::abs(std::sin(phi)) <= 0.6)
+      {
+        continue;
+      }
+      pcc::CounterRandom random(seed, 0, static_cast<std::uint64_t>(cloud.Ids.size()));
+      const double r = 0.25 + noise * random.Gaussian();
+      const double p[3] = { 0.02 * i, r * std::cos(phi), r * std::sin(phi) };
+      double n[3] = { 10.0 * noise * random.Gaussian(),
+        std::cos(phi) + 10.0 * noise * random.Gaussian(),
+        std::sin(phi) + 10.0 * noise * random.Gaussian() };
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (double& c : n)
+      {
+        c /= length;
+      }
+      cloud.Add(p, n);
+    }
+  }
+  return cloud;
+}
+
+// The largest distance off the tube of the projections of 40 points in its missed bands (up to
+// 20 % of the radius off it), and whether all of them projected.
+double WorstOffTheTube(const OrientedPoints& cloud, double support, bool& all)
+{
+  all = true;
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k)
+  {
+    pcc::CounterRandom random(59, 0, static_cast<std::uint64_t>(k));
+    const double phi = (k % 2 ? Pi : 0.0) + random.Uniform(-0.6, 0.6);
+    const double r = 0.25 * random.Uniform(0.8, 1.2);
+    const double x[3] = { random.Uniform(-0.2, 0.2), r * std::cos(phi), r * std::sin(phi) };
+    const pcc::AlgebraicQuadricResult fit =
+      pcc::AlgebraicQuadricFit(x, All(cloud), cloud.Normals.data(), support);
+    double y[3];
+    double normal[3];
+    if (!fit.Project(x, y, normal))
+    {
+      all = false;
+      continue;
+    }
+    worst = std::max(worst, std::abs(std::hypot(y[1], y[2]) - 0.25));
+    // The normal is the tube's, outwards.
+    const double radial = std::hypot(y[1], y[2]);
+    EXPECT_GT(normal[1] * y[1] / radial + normal[2] * y[2] / radial, 0.99);
+  }
+  return worst;
+}
+} // namespace
+
+TEST(AlgebraicQuadric, ClosesATubeFromItsTwoScannedSides)
+{
+  // The consolidation's far-particle projection on the case it is for: a tube (radius 0.25, the
+  // trefoil's) whose sides no view saw, fitted over 0.8 (4 h for h = 0.2) to its top and bottom.
+  // Exact points: the quadric holds the cylinder, so the projections land on it to rounding; the
+  // APSS sphere over the same support cannot (one curvature). With noise 0.002 in the positions
+  // and 0.02 in the normals (about the particles'), measured 4.3e-4 off (a fifth of the noise),
+  // the sphere 0.040.
+  const double support = 0.8;
+  bool all = false;
+  const OrientedPoints exact = TubeSeenFromTwoSides(0.0, 61);
+  const double worstExact = WorstOffTheTube(exact, support, all);
+  EXPECT_TRUE(all);
+  const OrientedPoints noisy = TubeSeenFromTwoSides(0.002, 61);
+  const double worstNoisy = WorstOffTheTube(noisy, support, all);
+  EXPECT_TRUE(all);
+  double worstSphere = 0.0;
+  for (int k = 0; k < 40; ++k)
+  {
+    const double x[3] = { 0.0, k % 2 ? -0.25 : 0.25, 0.01 * k - 0.2 };
+    double z[3];
+    ASSERT_TRUE(pcc::APSSProject(x, noisy.Normals.data(), AllPoints(noisy), support, 5, 0.0, z));
+    worstSphere = std::max(worstSphere, std::abs(std::hypot(z[1], z[2]) - 0.25));
+  }
+  std::cout << "tube's missed bands: largest distance off, exact " << worstExact << ", noisy "
+            << worstNoisy << ", sphere " << worstSphere << "\n";
+  EXPECT_LT(worstExact, 1e-9);
+  EXPECT_LT(worstNoisy, 0.002);
+  EXPECT_GT(worstSphere, 5.0 * worstNoisy);
+}
+
+TEST(AlgebraicQuadric, SphereExactPlaneAndDegenerateRefused)
+{
+  // An exact sphere cap far from the origin: the projection is the radial one.
+  const double center[3] = { 3e3, -1e3, 2e2 };
+  const double axis[3] = { 0.0, 0.6, 0.8 };
+  const OrientedPoints cap = SphereCap(center, 0.5, axis, 50.0 * Pi / 180.0, 500, 1.0, 67);
+  const double x[3] = { center[0] + 0.05, center[1] + 0.35, center[2] + 0.45 };
+  const pcc::AlgebraicQuadricResult fit =
+    pcc::AlgebraicQuadricFit(x, All(cap), cap.Normals.data(), 1.0);
+  ASSERT_TRUE(fit.Valid);
+  double y[3];
+  double normal[3];
+  ASSERT_TRUE(fit.Project(x, y, normal));
+  EXPECT_NEAR(Distance(y, center), 0.5, 1e-9);
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(normal[c], (y[c] - center[c]) / 0.5, 1e-7);
+  }
+  // A plane leaves the quadratic term across it free, a line more; too few points, or none
+  // within the support: no fit, and Project leaves its outputs alone.
+  OrientedPoints plane;
+  OrientedPoints line;
+  OrientedPoints few;
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  for (int i = -5; i <= 5; ++i)
+  {
+    for (int j = -5; j <= 5; ++j)
+    {
+      const double p[3] = { 0.1 * i, 0.1 * j, 0.0 };
+      plane.Add(p, up);
+      if (j == 0)
+      {
+        line.Add(p, up);
+      }
+      if (j == 0 && i < 0)
+      {
+        few.Add(p, up);
+      }
+    }
+  }
+  const double q[3] = { 0.05, 0.02, 0.1 };
+  for (const OrientedPoints* cloud : { &plane, &line, &few })
+  {
+    const pcc::AlgebraicQuadricResult none =
+      pcc::AlgebraicQuadricFit(q, All(*cloud), cloud->Normals.data(), 2.0);
+    EXPECT_FALSE(none.Valid);
+    double untouched[3] = { -1.0, -1.0, -1.0 };
+    EXPECT_FALSE(none.Project(q, untouched, normal));
+    EXPECT_EQ(untouched[0], -1.0);
+  }
+  EXPECT_FALSE(pcc::AlgebraicQuadricFit(q, All(plane), plane.Normals.data(), 1e-3).Valid);
 }

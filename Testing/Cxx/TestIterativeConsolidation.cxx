@@ -169,45 +169,16 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
   EXPECT_LT(without->GetHoleFill(), 0.5 * q->GetHoleFill());
 }
 
-// The trefoil-knot tube (radius 0.25), two views, 2 % outliers, seed 3: the case that does NOT
-// reach the targets yet. With the paper's 5 % particles h = 0.198 is 0.8 x the tube
-// radius, so the APSS spheres and one-rings span the tube, and the extrapolation bulges out of
-// it: measured (default WakeFactor 2, 10 passes, merging 270-550 points in every pass) residue
-// 22.7 %, accuracy mean 0.97 %, completeness(1 %) 92.0 %, hole fill 58.3 %, NN CV 0.179; with
-// WakeFactor 0 residue 5.8 %, completeness 89.6 %, hole fill 50.3 % (raw: residue 1.8 %,
-// completeness 88 %). The thresholds below are the measured level with a margin, a regression
-// guard, not the targets (residue <= 0.1 %, completeness >= 97 %, hole fill >= 80 %). The run
-// must also finish: before the copies fix it stopped in pass 5 on a zero normal. With the quadric
-// fit of the particle normals (the PCA normals lean inward at the fronts, so the fitted spheres
-// come out too flat and the fronts leave the tube): residue 6.24 %, accuracy mean 0.262 %,
-// completeness(1 %) 97.9 %, hole fill 89.0 %, NN CV 0.171, so completeness and hole fill now
-// reach their targets, the residue does not; the thresholds are that level with a margin.
-// With the reach (ReachFactor 1.5): the fronts stop by themselves after 7 passes (no warning),
-// residue 1.41 %, accuracy mean 0.116 %, completeness(1 %) 96.8 %, hole fill 83.7 %, NN CV 0.171:
-// the tube's stray sheets end within 1.5 h of the scan, at the price of some hole fill.
-// With the quadric repulsion where the particles' surface is anisotropic (vtkAPSSRepulsion
-// QUADRIC_FIT: the sphere took the mean of the tube's two curvatures): 6 passes, residue 0.43 %,
-// accuracy mean 0.071 %, completeness(1 %) 97.2 %, hole fill 86.7 %, NN CV 0.160: every target
-// but the residue (<= 0.1 %) is met and asserted; the residue is guarded at its level. With two
-// projections a repulsion step: 7 passes, residue 0.46 %, accuracy mean 0.073 %, completeness
-// 97.4 %, hole fill 87.2 %, NN CV 0.170 (the residue's source: docs/ALGORITHM.md). With the fits
-// weighted by the distance to the scan (so the fronts no longer extrapolate from the fronts of
-// earlier passes): 6 passes, residue 0.29 %, accuracy mean 0.052 %, completeness 97.3 %, hole
-// fill 87.3 %, NN CV 0.172. The residue depends on the seed (0.29 / 0.36 / 0.48 % for seeds
-// 3 / 5 / 7; 0.46 / 0.81 / 0.85 % before the weights): its guard has a margin for that. With
-// the quadric fit's monomial sums (other roundings only): residue 0.27 %, hole fill 87.1 %, the
-// rest the same (seeds 5 / 7: 0.37 / 0.53 %). With the repulsion's choice of surface carried
-// between steps: 7 passes, residue 0.21 %, accuracy mean 0.050 %, completeness 97.6 %, hole fill
-// 88.6 %, NN CV 0.172 (seeds 5 / 7: 0.53 / 0.23 %). With the second projection only where the
-// first moved by more than 1e-3 h: 6 passes, residue 0.20 %, accuracy mean 0.052 %, completeness
-// 97.3 %, hole fill 87.3 %, NN CV 0.171 (seeds 5 / 7: 0.28 / 0.15 %). With WLOP's thetas from
-// ExpBlock (within 2 ulp of glibc's exp; other roundings only): 6 passes, residue 0.28 %,
-// accuracy mean 0.052 %, completeness 97.2 %, hole fill 86.9 %, NN CV 0.172 (seeds 5 / 7: 0.33 /
-// 0.16 %). With the isolated points removed before WLOP and h = 2.25 Lavg (the outliers had
-// inflated h by 13 %, and the completeness target was met only at that scale: docs/ALGORITHM.md):
-// 7 passes, residue 0.157 %, accuracy mean 0.052 %, completeness 97.8 %, hole fill 88.3 %, NN CV
-// 0.162 (seeds 5 / 7 / 9 / 11: 0.197 / 0.035 / 0.007 / 0.174 %).
-TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
+// The trefoil-knot tube (radius 0.25), two views, 2 % outliers, seed 3: the targets, the
+// hardest of the test shapes. With the paper's 5 % particles h = 0.198 is 0.8 x the tube radius,
+// and the bands the views missed are filled by extrapolating around the tube. How each change
+// moved its figures is in docs/ALGORITHM.md ("The loop"): from residue 22.7 % (the first loop)
+// through 0.157 % (isolated points removed, h = 2.25 Lavg) to, with the far particles projected
+// onto the wide quadric after the last pass, 7 passes, residue 0.029 %, accuracy mean 0.047 %,
+// completeness(1 %) 98.1 %, hole fill 90.1 %, NN CV 0.158 (seeds 5 / 7 / 9 / 11: residue 0.007 /
+// 0.005 / 0 / 0.001 %; the bench's scans without outliers, seeds 1-4, 0.002-0.060 %). The run
+// must also finish without the runaway warning (the reach stops the fronts).
+TEST(IterativeConsolidation, TrefoilScanMeetsTheTargets)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
   vtkNew<vtkIterativeConsolidation> consolidation;
@@ -223,10 +194,12 @@ TEST(IterativeConsolidation, TrefoilScanAtTheMeasuredLevel)
   const auto q = Evaluate(out, scan);
   Print("trefoil  ", q);
   std::cout << "passes " << consolidation->GetNumberOfIterationsRun() << ", h "
-            << consolidation->GetComputedSupportRadius() << "\n";
+            << consolidation->GetComputedSupportRadius() << ", far particles projected "
+            << consolidation->GetNumberOfProjectedParticles() << "\n";
+  EXPECT_GT(consolidation->GetNumberOfProjectedParticles(), 0);
   EXPECT_LT(q->GetAccuracyMedian(), 0.001);
   EXPECT_LE(q->GetAccuracyMean(), 0.001);
-  EXPECT_LT(q->GetOutlierResidue(), 0.004);
+  EXPECT_LE(q->GetOutlierResidue(), 0.001);
   EXPECT_GE(q->GetCompleteness(1), 0.97);
   EXPECT_GE(q->GetHoleFill(), 0.8);
   EXPECT_LE(q->GetUniformityCV(), 0.2);
