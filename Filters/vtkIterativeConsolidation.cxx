@@ -7,7 +7,6 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -391,90 +390,106 @@ constexpr double FarSupport = 4.0;
 constexpr int FarIterations = 3;
 constexpr double FarMove = 1.0;
 
-// The far particles' projection (see FarDistance) in place: the positions and the normals of
-// `particles`; returns how many moved.
-vtkIdType ProjectFarParticles(
+// The far particles' projection (see FarDistance), in place: the points of `target` flagged in
+// `movable` and farther than FarDistance x h from the scan move onto the wide quadric of
+// `particles` (as they come; `target` may be `particles`), and their normals, where `target`
+// has them, become the quadric's. Returns how many moved.
+vtkIdType ProjectFarPoints(vtkPolyData* target, const std::vector<unsigned char>& movable,
   vtkPolyData* particles, vtkStaticPointLocator* scanned, double h, double reach)
 {
+  // The fits' points: the particles sorted by a grid, with their normals and confidences.
   const vtkIdType n = particles->GetNumberOfPoints();
   AddScanConfidence(particles, scanned, h);
   vtkDataArray* confidenceArray = particles->GetPointData()->GetArray("Confidence");
   vtkDataArray* normalArray = particles->GetPointData()->GetNormals();
-  const std::vector<unsigned char> frozen =
-    vtkPointCloudUtilities::GetFlags(particles->GetPointData()->GetArray("Frozen"), n, 0);
-  // Farther than FarDistance x h <=> a confidence below this.
-  const double farConfidence =
-    std::exp(-(FarDistance / ConfidenceScale) * (FarDistance / ConfidenceScale));
-  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(particles->GetPoints());
   const double support = FarSupport * h;
-  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, 0.5 * support);
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(
+    vtkPointCloudUtilities::GetCoordinates(particles->GetPoints()), 0.5 * support);
   std::vector<double> sortedNormals(3 * static_cast<std::size_t>(n));
   std::vector<double> sortedConfidence(static_cast<std::size_t>(n));
-  std::vector<double> normals(3 * static_cast<std::size_t>(n));
   for (vtkIdType s = 0; s < n; ++s)
   {
-    const vtkIdType i = grid.Ids[s];
-    normalArray->GetTuple(i, &normals[3 * i]);
-    std::copy_n(&normals[3 * i], 3, &sortedNormals[3 * s]);
-    sortedConfidence[s] = confidenceArray->GetComponent(i, 0);
+    normalArray->GetTuple(grid.Ids[s], &sortedNormals[3 * s]);
+    sortedConfidence[s] = confidenceArray->GetComponent(grid.Ids[s], 0);
   }
   particles->GetPointData()->RemoveArray("Confidence");
   const pcc::APSSPoints surface(sortedNormals.data(), sortedConfidence.data());
+
   // Every fit reads the particles as they came (Jacobi): the same result for any thread count.
-  std::vector<double> moved = xyz;
-  std::vector<double> movedNormals = normals;
-  std::vector<unsigned char> changed(static_cast<std::size_t>(n), 0);
-  vtkSMPTools::For(0, n,
+  const vtkIdType m = target->GetNumberOfPoints();
+  vtkDataArray* targetNormals = target->GetPointData()->GetNormals();
+  if (targetNormals && targetNormals->GetNumberOfComponents() != 3)
+  {
+    targetNormals = nullptr;
+  }
+  std::vector<double> moved(3 * static_cast<std::size_t>(m));
+  std::vector<double> movedNormals(3 * static_cast<std::size_t>(m));
+  std::vector<unsigned char> changed(static_cast<std::size_t>(m), 0);
+  vtkSMPTools::For(0, m,
     [&](vtkIdType begin, vtkIdType end)
     {
+      double x[3];
       double d2 = 0.0;
-      for (vtkIdType s = begin; s < end; ++s)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        const vtkIdType i = grid.Ids[s];
-        if (frozen[i] || !(sortedConfidence[s] < farConfidence))
+        target->GetPoint(i, x);
+        if (!movable[i] || scanned->FindClosestPointWithinRadius(FarDistance * h, x, d2) >= 0)
         {
           continue;
         }
-        const double* x = &xyz[3 * i];
-        double y[3] = { x[0], x[1], x[2] };
-        double normal[3];
+        double* y = &moved[3 * i];
+        double* normal = &movedNormals[3 * i];
+        std::copy_n(x, 3, y);
         bool projected = true;
         for (int iteration = 0; projected && iteration < FarIterations; ++iteration)
         {
           projected = pcc::AlgebraicQuadricFit(y, grid.Near(y, support), surface, support)
                         .Project(y, y, normal);
         }
-        if (!projected || pcc::detail::Distance2(x, y) > FarMove * FarMove * h * h ||
-          (reach > 0.0 && scanned->FindClosestPointWithinRadius(reach, y, d2) < 0))
-        {
-          continue;
-        }
-        const double* old = &normals[3 * i];
-        const double sign =
-          normal[0] * old[0] + normal[1] * old[1] + normal[2] * old[2] < 0.0 ? -1.0 : 1.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          moved[3 * i + c] = y[c];
-          movedNormals[3 * i + c] = sign * normal[c];
-        }
-        changed[i] = 1;
+        changed[i] = projected && pcc::detail::Distance2(x, y) <= FarMove * FarMove * h * h &&
+          (reach <= 0.0 || scanned->FindClosestPointWithinRadius(reach, y, d2) >= 0);
       }
     });
+  const vtkIdType count = std::count(changed.begin(), changed.end(), 1);
+  if (count == 0)
+  {
+    return 0;
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkFloatArray> outputNormals;
-  outputNormals->SetName(normalArray->GetName());
-  outputNormals->SetNumberOfComponents(3);
-  outputNormals->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  points->DeepCopy(target->GetPoints());
+  vtkSmartPointer<vtkDataArray> normals;
+  if (targetNormals)
   {
-    points->SetPoint(i, &moved[3 * i]);
-    outputNormals->SetTuple(i, &movedNormals[3 * i]);
+    normals.TakeReference(targetNormals->NewInstance());
+    normals->DeepCopy(targetNormals);
   }
-  particles->SetPoints(points);
-  particles->GetPointData()->SetNormals(outputNormals);
-  return std::count(changed.begin(), changed.end(), 1);
+  for (vtkIdType i = 0; i < m; ++i)
+  {
+    if (!changed[i])
+    {
+      continue;
+    }
+    points->SetPoint(i, &moved[3 * i]);
+    if (normals)
+    {
+      // The quadric's gradient follows the particles' normals; kept on the side of the point's.
+      double old[3];
+      normals->GetTuple(i, old);
+      double* normal = &movedNormals[3 * i];
+      if (normal[0] * old[0] + normal[1] * old[1] + normal[2] * old[2] < 0.0)
+      {
+        std::transform(normal, normal + 3, normal, [](double c) { return -c; });
+      }
+      normals->SetTuple(i, normal);
+    }
+  }
+  target->SetPoints(points);
+  if (normals)
+  {
+    target->GetPointData()->SetNormals(normals);
+  }
+  return count;
 }
 
 // Mean distance of the points of `set` (at least 2) to their nearest other point.
@@ -856,10 +871,32 @@ int vtkIterativeConsolidation::RequestData(
     }
   }
 
-  // The far particles onto the wide quadric (see FarDistance).
+  // The far particles onto the wide quadric (see FarDistance); in Augmented mode the far merged
+  // points too, onto the quadric of the particles as they were (the input's points never move).
   if (this->EnableRepulsion && this->RepulsionIterations > 0)
   {
-    this->NumberOfProjectedParticles = ProjectFarParticles(particles, scanned, h, reach);
+    if (this->OutputMode == AUGMENTED)
+    {
+      const vtkIdType m = points->GetNumberOfPoints();
+      std::vector<unsigned char> merged =
+        vtkPointCloudUtilities::GetFlags(points->GetPointData()->GetArray("Inserted"), m, 0);
+      const std::vector<unsigned char> frozen =
+        vtkPointCloudUtilities::GetFlags(points->GetPointData()->GetArray("Frozen"), m, 0);
+      for (vtkIdType i = 0; i < m; ++i)
+      {
+        merged[i] = merged[i] && !frozen[i];
+      }
+      ProjectFarPoints(points, merged, particles, scanned, h, reach);
+    }
+    const vtkIdType k = particles->GetNumberOfPoints();
+    std::vector<unsigned char> free =
+      vtkPointCloudUtilities::GetFlags(particles->GetPointData()->GetArray("Frozen"), k, 0);
+    for (unsigned char& flag : free)
+    {
+      flag = !flag;
+    }
+    this->NumberOfProjectedParticles =
+      ProjectFarPoints(particles, free, particles, scanned, h, reach);
     if (this->CheckAbort())
     {
       return 1;

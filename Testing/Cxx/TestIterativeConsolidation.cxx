@@ -384,6 +384,24 @@ TEST(IterativeConsolidation, AugmentedKeepsTheInputInliers)
   }
   EXPECT_EQ(input + consolidation->GetNumberOfMergedPoints(), out->GetNumberOfPoints());
   EXPECT_EQ(input + consolidation->GetNumberOfOutlierPoints(), n);
+  // Untouched: each input point of the output is exactly where it was in the scan (the far
+  // particles' projection moves merged points only).
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(scan.Points);
+  locator->BuildLocator();
+  vtkIdType moved = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    if (inserted->GetComponent(i, 0) == 0)
+    {
+      double x[3];
+      double y[3];
+      out->GetPoint(i, x);
+      scan.Points->GetPoint(locator->FindClosestPoint(x), y);
+      moved += x[0] != y[0] || x[1] != y[1] || x[2] != y[2];
+    }
+  }
+  EXPECT_EQ(moved, 0);
 }
 
 TEST(IterativeConsolidation, FrozenParticlesStayOnTheirPoints)
@@ -467,6 +485,7 @@ TEST(IterativeConsolidation, OutliersDoNotChangeTheSupportRadius)
 TEST(IterativeConsolidation, SameOutputForOneAndTwoThreads)
 {
   const Scan scan = MakeScan("torus", 10000, 0.01);
+  vtkIdType projected = 0;
   auto run = [&](int threads)
   {
     vtkPointCloudUtilities::ConfigureThreads(threads);
@@ -474,6 +493,7 @@ TEST(IterativeConsolidation, SameOutputForOneAndTwoThreads)
     consolidation->SetInputData(scan.Points);
     consolidation->SetMaximumNumberOfIterations(2);
     consolidation->Update();
+    projected = consolidation->GetNumberOfProjectedParticles();
     std::vector<double> xyz;
     vtkPolyData* out = consolidation->GetOutput();
     for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
@@ -489,6 +509,8 @@ TEST(IterativeConsolidation, SameOutputForOneAndTwoThreads)
   vtkPointCloudUtilities::ConfigureThreads(0);
   ASSERT_FALSE(one.empty());
   EXPECT_EQ(one, two);
+  // The far particles' projection runs on this scan too, so it is covered.
+  EXPECT_GT(projected, 0);
 }
 
 TEST(IterativeConsolidation, BadInputGivesErrorAndEmptyOutput)
