@@ -377,7 +377,8 @@ void AddScanConfidence(vtkPolyData* particles, vtkStaticPointLocator* scanned, d
 // moved onto the general quadric (Kernels/AlgebraicQuadric.h) fitted over FarSupport x h to the
 // particles weighted by their confidence (ConfidenceScale): in effect to the scanned-side
 // particles around it, FarIterations times (fit at the point, project, fit again), and it keeps
-// the move if it is at most FarMove x h and stays within the reach. Why: the repulsion
+// the move if it is at most FarMove x h, more than FarSignificance x the last fit's residual,
+// and stays within the reach. Why: the repulsion
 // extrapolates a hole's front from the front of the pass before, and the errors of those local
 // fits compound pass by pass (the trefoil tube's flaps and sheets, docs/ALGORITHM.md); one fit of
 // ten coefficients to the scanned sides on both banks of the band, over a support as wide as the
@@ -389,6 +390,17 @@ constexpr double FarDistance = 0.5;
 constexpr double FarSupport = 4.0;
 constexpr int FarIterations = 3;
 constexpr double FarMove = 1.0;
+// A particle moves only where it is off the wide quadric by more than FarSignificance x the
+// quadric's own misfit to the particles it was fitted to (AlgebraicQuadricResult::Residual):
+// where the quadric does not describe the surroundings well (the soles and the head of the
+// 60k-point two-legs scan, where 4h is a fifth of the shape), the projection moved 30 particles
+// by 0.02-0.18 h and made them worse (mean distance 0.19 -> 0.48 % of D; the output's mean
+// 0.059 -> 0.063 %); with the rule 2 of them move. On the trefoil it keeps the far moves of the
+// stray particles and skips three quarters of the small ones (numpy, seeds 3 / 11 and bench
+// seed 3: particles beyond 1 % of D 18 / 30 / 24 -> 2 / 4 / 8, against 3 / 1 / 5 without the
+// rule; moved particles made worse by more than 0.1 % of D 46 / 30 / 44 against 208 / 156 /
+// 211).
+constexpr double FarSignificance = 2.0;
 
 // The far particles' projection (see FarDistance), in place: the points of `target` flagged in
 // `movable` and farther than FarDistance x h from the scan move onto the wide quadric of
@@ -441,12 +453,16 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, const std::vector<unsigned char>
         double* normal = &movedNormals[3 * i];
         std::copy_n(x, 3, y);
         bool projected = true;
+        double residual = 0.0;
         for (int iteration = 0; projected && iteration < FarIterations; ++iteration)
         {
-          projected = pcc::AlgebraicQuadricFit(y, grid.Near(y, support), surface, support)
-                        .Project(y, y, normal);
+          const pcc::AlgebraicQuadricResult fit =
+            pcc::AlgebraicQuadricFit(y, grid.Near(y, support), surface, support);
+          residual = fit.Residual;
+          projected = fit.Project(y, y, normal);
         }
-        changed[i] = projected && pcc::detail::Distance2(x, y) <= FarMove * FarMove * h * h &&
+        const double move = std::sqrt(pcc::detail::Distance2(x, y));
+        changed[i] = projected && move <= FarMove * h && move > FarSignificance * residual &&
           (reach <= 0.0 || scanned->FindClosestPointWithinRadius(reach, y, d2) >= 0);
       }
     });

@@ -33,8 +33,9 @@
  * still growing: on parts thinner than about 2h it leaves the surface). Then, with
  * EnableRepulsion, each particle farther than h/2 from the scan moves onto the general quadric
  * fitted over 4h to the confidence-weighted particles around it (the scanned sides on both banks
- * of a filled band), where that move is at most h and stays within the reach: the passes'
- * extrapolation compounds the errors of local fits, one wide fit does not.
+ * of a filled band), where that move is at most h, more than twice the fit's residual, and stays
+ * within the reach: the passes' extrapolation compounds the errors of local fits, one wide fit
+ * does not. In Augmented mode the far merged points move likewise; the input's points never.
  *
  * Output 0 (OutputMode Consolidated, the default): all final particles up-sampled to
  * TargetSpacing (0: automatic, see there), with Normals, Inserted (0 for particles, 1 for refined

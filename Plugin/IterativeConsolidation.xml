@@ -215,7 +215,8 @@
         <Documentation>
           Particles the last update moved, after its last pass, from where the passes had extrapolated
           them (farther than h/2 from the scan) onto the quadric fitted over 4h to the scanned sides
-          around them (with Enable Repulsion).
+          around them (with Enable Repulsion), where they were off it by more than twice its misfit
+          to those sides and by at most h.
         </Documentation>
       </IdTypeVectorProperty>
 

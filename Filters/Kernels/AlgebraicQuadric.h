@@ -53,6 +53,9 @@ struct AlgebraicQuadricResult
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   double C[10] = {};
+  /// Radius x the weighted RMS of Q over the fitted points: about their RMS distance from the
+  /// quadric (world units), how well it describes them.
+  double Residual = 0.0;
 
   /// Q and its gradient at the scaled coordinates y.
   double Value(const double y[3]) const
@@ -133,9 +136,13 @@ AlgebraicQuadricResult AlgebraicQuadricFit(
   const double r2 = radius * radius;
   // The lower triangle of the normal equations, summed by hand: Eigen's rank updates were 2 % of
   // a consolidation. The value row is dense; each gradient row has four nonzero entries, at the
-  // increasing columns `columns[axis]`, so their products land in the lower triangle in order.
+  // increasing columns `columns[axis]`, so their products land in the lower triangle in order
+  // (`lower` holds the gradient rows' part).
+  // The value rows' part apart (`valueRows`), for the residual: sum w Q(y_i)^2 = c^T valueRows c.
+  double valueRows[10][10] = {};
   double lower[10][10] = {};
   double rhs[10] = {};
+  double weights = 0.0;
   constexpr int columns[3][4] = { { 0, 3, 4, 6 }, { 1, 3, 5, 7 }, { 2, 4, 5, 8 } };
   candidates(
     [&](std::int64_t k, const double* p)
@@ -147,6 +154,7 @@ AlgebraicQuadricResult AlgebraicQuadricFit(
         return;
       }
       ++fit.NumberOfPoints;
+      weights += w;
       const double x = d[0] / radius, y = d[1] / radius, z = d[2] / radius;
       const double value[10] = { x * x, y * y, z * z, x * y, x * z, y * z, x, y, z, 1.0 };
       for (int r = 0; r < 10; ++r)
@@ -154,7 +162,7 @@ AlgebraicQuadricResult AlgebraicQuadricFit(
         const double wr = w * value[r];
         for (int c = 0; c <= r; ++c)
         {
-          lower[r][c] += wr * value[c];
+          valueRows[r][c] += wr * value[c];
         }
       }
       // d/dx, d/dy, d/dz of the value row at the columns above.
@@ -174,12 +182,14 @@ AlgebraicQuadricResult AlgebraicQuadricFit(
         }
       }
     });
+  Matrix10 valueGram = Matrix10::Zero();
   Matrix10 normal = Matrix10::Zero();
   for (int r = 0; r < 10; ++r)
   {
     for (int c = 0; c <= r; ++c)
     {
-      normal(r, c) = lower[r][c];
+      valueGram(r, c) = valueRows[r][c];
+      normal(r, c) = valueRows[r][c] + lower[r][c];
     }
   }
   const Eigen::Map<const Vector10> b(rhs);
@@ -204,6 +214,8 @@ AlgebraicQuadricResult AlgebraicQuadricFit(
   {
     fit.C[i] = c[i];
   }
+  const double squares = c.dot(valueGram.selfadjointView<Eigen::Lower>() * c);
+  fit.Residual = radius * std::sqrt(std::max(squares, 0.0) / weights);
   fit.Valid = true;
   return fit;
 }

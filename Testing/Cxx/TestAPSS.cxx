@@ -697,10 +697,11 @@ OrientedPoints TubeSeenFromTwoSides(double noise, std::uint64_t seed)
 }
 
 // The largest distance off the tube of the projections of 40 points in its missed bands (up to
-// 20 % of the radius off it), and whether all of them projected.
-double WorstOffTheTube(const OrientedPoints& cloud, double support, bool& all)
+// 20 % of the radius off it), whether all of them projected, and the largest fit residual.
+double WorstOffTheTube(const OrientedPoints& cloud, double support, bool& all, double& residual)
 {
   all = true;
+  residual = 0.0;
   double worst = 0.0;
   for (int k = 0; k < 40; ++k)
   {
@@ -717,6 +718,7 @@ double WorstOffTheTube(const OrientedPoints& cloud, double support, bool& all)
       all = false;
       continue;
     }
+    residual = std::max(residual, fit.Residual);
     worst = std::max(worst, std::abs(std::hypot(y[1], y[2]) - 0.25));
     // The normal is the tube's, outwards.
     const double radial = std::hypot(y[1], y[2]);
@@ -736,11 +738,13 @@ TEST(AlgebraicQuadric, ClosesATubeFromItsTwoScannedSides)
   // the sphere 0.040.
   const double support = 0.8;
   bool all = false;
+  double residualExact = 0.0;
+  double residualNoisy = 0.0;
   const OrientedPoints exact = TubeSeenFromTwoSides(0.0, 61);
-  const double worstExact = WorstOffTheTube(exact, support, all);
+  const double worstExact = WorstOffTheTube(exact, support, all, residualExact);
   EXPECT_TRUE(all);
   const OrientedPoints noisy = TubeSeenFromTwoSides(0.002, 61);
-  const double worstNoisy = WorstOffTheTube(noisy, support, all);
+  const double worstNoisy = WorstOffTheTube(noisy, support, all, residualNoisy);
   EXPECT_TRUE(all);
   double worstSphere = 0.0;
   for (int k = 0; k < 40; ++k)
@@ -751,8 +755,15 @@ TEST(AlgebraicQuadric, ClosesATubeFromItsTwoScannedSides)
     worstSphere = std::max(worstSphere, std::abs(std::hypot(z[1], z[2]) - 0.25));
   }
   std::cout << "tube's missed bands: largest distance off, exact " << worstExact << ", noisy "
-            << worstNoisy << ", sphere " << worstSphere << "\n";
+            << worstNoisy << ", sphere " << worstSphere << "; fit residual, exact "
+            << residualExact << ", noisy " << residualNoisy << "\n";
   EXPECT_LT(worstExact, 1e-9);
+  // The residual is the points' RMS distance from the quadric: 0 on exact points (to the
+  // square root of the rounding of c^T V c: 1.9e-8 measured), about the noise (0.002) on noisy
+  // ones.
+  EXPECT_LT(residualExact, 1e-6);
+  EXPECT_GT(residualNoisy, 0.5 * 0.002);
+  EXPECT_LT(residualNoisy, 2.0 * 0.002);
   EXPECT_LT(worstNoisy, 0.002);
   EXPECT_GT(worstSphere, 5.0 * worstNoisy);
 }

@@ -174,10 +174,11 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // and the bands the views missed are filled by extrapolating around the tube. How each change
 // moved its figures is in docs/ALGORITHM.md ("The loop"): from residue 22.7 % (the first loop)
 // through 0.157 % (isolated points removed, h = 2.25 Lavg) to, with the far particles projected
-// onto the wide quadric after the last pass, 7 passes, residue 0.029 %, accuracy mean 0.047 %,
-// completeness(1 %) 98.1 %, hole fill 90.1 %, NN CV 0.158 (seeds 5 / 7 / 9 / 11: residue 0.007 /
-// 0.005 / 0 / 0.001 %; the bench's scans without outliers, seeds 1-4, 0.002-0.060 %). The run
-// must also finish without the runaway warning (the reach stops the fronts).
+// onto the wide quadric after the last pass, 7 passes, residue 0.030 %, accuracy mean 0.045 %,
+// completeness(1 %) 98.1 %, hole fill 90.1 %, NN CV 0.158, 231 particles projected (seeds 5 / 7
+// / 9 / 11: residue 0.010 / 0.005 / 0 / 0.003 %; the bench's scans without outliers, seeds 1-4,
+// 0.002-0.058 %). The run must also finish without the runaway warning (the reach stops the
+// fronts).
 TEST(IterativeConsolidation, TrefoilScanMeetsTheTargets)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
