@@ -3,11 +3,11 @@
 // the scan onto it (vtkIterativeConsolidation, docs/ALGORITHM.md "The far particles' projection").
 // Header-only, no VTK.
 //
-// Q(y) = c0 x^2 + c1 y^2 + c2 z^2 + c3 xy + c4 xz + c5 yz + c6 x + c7 y + c8 z + c9, in the
-// coordinates y = (p - q) / R of a query point q and the support radius R (so every monomial is
-// below 1 in size and the equations stay well conditioned). Weighted least squares, as the APSS
-// sphere (Kernels/APSS.h) but with all ten coefficients: each point asks Q(y_i) = 0 and
-// grad Q(y_i) = n_i, its unit normal (four equations, weight w_i = confidence x APSSWeight(r^2,
+// Q(u) = c0 x^2 + c1 y^2 + c2 z^2 + c3 xy + c4 xz + c5 yz + c6 x + c7 y + c8 z + c9, in the
+// coordinates u = (x, y, z) = (p - q) / R of a query point q and the support radius R (so every
+// monomial is below 1 in size and the equations stay well conditioned). Weighted least squares, as
+// the APSS sphere (Kernels/APSS.h) but with all ten coefficients: each point asks Q(u_i) = 0 and
+// grad Q(u_i) = n_i, its unit normal (four equations, weight w_i = confidence x APSSWeight(r^2,
 // R^2)); the gradient equations fix the scale, so near the points Q is about the signed distance
 // over R. Why ten coefficients: a sphere has one curvature and a height quadric (APSSQuadricFit)
 // is a graph over one plane, flatter than a circle far from its axis; this one holds a cylinder,
@@ -57,7 +57,7 @@ struct AlgebraicQuadricResult
   /// quadric (world units), how well it describes them.
   double Residual = 0.0;
 
-  /// Q and its gradient at the scaled coordinates y.
+  /// Q and its gradient at the scaled coordinates y (u above).
   double Value(const double y[3]) const
   {
     return this->C[0] * y[0] * y[0] + this->C[1] * y[1] * y[1] + this->C[2] * y[2] * y[2] +
@@ -73,9 +73,9 @@ struct AlgebraicQuadricResult
 
   /**
    * The point of the quadric that Newton's steps along the gradient reach from x (world
-   * coordinates), and the unit gradient there (the side of the input normals). False, with the
-   * outputs untouched, for an invalid fit, a vanishing gradient on the way, or steps that do not
-   * end on the quadric.
+   * coordinates), and the unit gradient there (the side of the input normals); `result` may be
+   * x. False, with the outputs untouched, for an invalid fit, a vanishing gradient on the way, or
+   * steps that do not end on the quadric.
    */
   bool Project(const double x[3], double result[3], double normal[3]) const
   {
@@ -138,7 +138,7 @@ AlgebraicQuadricResult AlgebraicQuadricFit(
   // a consolidation. The value row is dense; each gradient row has four nonzero entries, at the
   // increasing columns `columns[axis]`, so their products land in the lower triangle in order
   // (`lower` holds the gradient rows' part).
-  // The value rows' part apart (`valueRows`), for the residual: sum w Q(y_i)^2 = c^T valueRows c.
+  // The value rows' part apart (`valueRows`), for the residual: sum w Q(u_i)^2 = c^T valueRows c.
   double valueRows[10][10] = {};
   double lower[10][10] = {};
   double rhs[10] = {};
