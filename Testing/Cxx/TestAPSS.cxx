@@ -755,8 +755,8 @@ TEST(AlgebraicQuadric, ClosesATubeFromItsTwoScannedSides)
     worstSphere = std::max(worstSphere, std::abs(std::hypot(z[1], z[2]) - 0.25));
   }
   std::cout << "tube's missed bands: largest distance off, exact " << worstExact << ", noisy "
-            << worstNoisy << ", sphere " << worstSphere << "; fit residual, exact "
-            << residualExact << ", noisy " << residualNoisy << "\n";
+            << worstNoisy << ", sphere " << worstSphere << "; fit residual, exact " << residualExact
+            << ", noisy " << residualNoisy << "\n";
   EXPECT_LT(worstExact, 1e-9);
   // The residual is the points' RMS distance from the quadric: 0 on exact points (to the
   // square root of the rounding of c^T V c: 1.9e-8 measured), about the noise (0.002) on noisy
