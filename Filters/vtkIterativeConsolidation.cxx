@@ -402,33 +402,52 @@ constexpr double FarMove = 1.0;
 // 211).
 constexpr double FarSignificance = 2.0;
 
-// The far particles' projection (see FarDistance), in place: the points of `target` flagged in
-// `movable` and farther than FarDistance x h from the scan move onto the wide quadric of
-// `particles` (as they come; `target` may be `particles`), and their normals, where `target`
-// has them, become the quadric's. Returns how many moved.
-vtkIdType ProjectFarPoints(vtkPolyData* target, const std::vector<unsigned char>& movable,
-  vtkPolyData* particles, vtkStaticPointLocator* scanned, double h, double reach)
+// The points the far particles' quadrics are fitted to: the particles sorted by a grid of half the
+// support, with their normals and scan confidences (the fits' weights).
+struct FarSurface
 {
-  // The fits' points: the particles sorted by a grid, with their normals and confidences.
+  pcc::BucketedPoints Grid;
+  std::vector<double> Normals;
+  std::vector<double> Confidence;
+};
+
+FarSurface MakeFarSurface(vtkPolyData* particles, vtkStaticPointLocator* scanned, double h)
+{
   const vtkIdType n = particles->GetNumberOfPoints();
   AddScanConfidence(particles, scanned, h);
   vtkDataArray* confidenceArray = particles->GetPointData()->GetArray("Confidence");
   vtkDataArray* normalArray = particles->GetPointData()->GetNormals();
-  const double support = FarSupport * h;
-  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(
-    vtkPointCloudUtilities::GetCoordinates(particles->GetPoints()), 0.5 * support);
-  std::vector<double> sortedNormals(3 * static_cast<std::size_t>(n));
-  std::vector<double> sortedConfidence(static_cast<std::size_t>(n));
+  FarSurface surface;
+  surface.Grid = vtkPointCloudUtilities::BucketPoints(
+    vtkPointCloudUtilities::GetCoordinates(particles->GetPoints()), 0.5 * FarSupport * h);
+  surface.Normals.resize(3 * static_cast<std::size_t>(n));
+  surface.Confidence.resize(static_cast<std::size_t>(n));
   for (vtkIdType s = 0; s < n; ++s)
   {
-    normalArray->GetTuple(grid.Ids[s], &sortedNormals[3 * s]);
-    sortedConfidence[s] = confidenceArray->GetComponent(grid.Ids[s], 0);
+    normalArray->GetTuple(surface.Grid.Ids[s], &surface.Normals[3 * s]);
+    surface.Confidence[s] = confidenceArray->GetComponent(surface.Grid.Ids[s], 0);
   }
   particles->GetPointData()->RemoveArray("Confidence");
-  const pcc::APSSPoints surface(sortedNormals.data(), sortedConfidence.data());
+  return surface;
+}
 
-  // Every fit reads the particles as they came (Jacobi): the same result for any thread count.
+// The far particles' projection (see FarDistance), in place: the points of `target` that are not
+// Frozen (and, with `insertedOnly`, have a nonzero "Inserted") and lie farther than FarDistance x
+// h from the scan move onto the wide quadrics of `surface`; their normals, where `target` has
+// them, become the quadric's. Returns how many moved.
+vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurface& surface,
+  vtkStaticPointLocator* scanned, double h, double reach)
+{
   const vtkIdType m = target->GetNumberOfPoints();
+  const std::vector<unsigned char> frozen =
+    vtkPointCloudUtilities::GetFlags(target->GetPointData()->GetArray("Frozen"), m, 0);
+  const std::vector<unsigned char> inserted =
+    vtkPointCloudUtilities::GetFlags(target->GetPointData()->GetArray("Inserted"), m, 0);
+  const pcc::APSSPoints oriented(surface.Normals.data(), surface.Confidence.data());
+  const double support = FarSupport * h;
+
+  // Every fit reads the particles as they came (`surface`, Jacobi): the same result for any
+  // thread count.
   vtkDataArray* targetNormals = target->GetPointData()->GetNormals();
   if (targetNormals && targetNormals->GetNumberOfComponents() != 3)
   {
@@ -445,7 +464,8 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, const std::vector<unsigned char>
       for (vtkIdType i = begin; i < end; ++i)
       {
         target->GetPoint(i, x);
-        if (!movable[i] || scanned->FindClosestPointWithinRadius(FarDistance * h, x, d2) >= 0)
+        if (frozen[i] || (insertedOnly && !inserted[i]) ||
+          scanned->FindClosestPointWithinRadius(FarDistance * h, x, d2) >= 0)
         {
           continue;
         }
@@ -457,7 +477,7 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, const std::vector<unsigned char>
         for (int iteration = 0; projected && iteration < FarIterations; ++iteration)
         {
           const pcc::AlgebraicQuadricResult fit =
-            pcc::AlgebraicQuadricFit(y, grid.Near(y, support), surface, support);
+            pcc::AlgebraicQuadricFit(y, surface.Grid.Near(y, support), oriented, support);
           residual = fit.Residual;
           projected = fit.Project(y, y, normal);
         }
@@ -888,31 +908,16 @@ int vtkIterativeConsolidation::RequestData(
   }
 
   // The far particles onto the wide quadric (see FarDistance); in Augmented mode the far merged
-  // points too, onto the quadric of the particles as they were (the input's points never move).
+  // points too, onto the same quadrics (the input's points never move).
   if (this->EnableRepulsion && this->RepulsionIterations > 0)
   {
+    const FarSurface surface = MakeFarSurface(particles, scanned, h);
     if (this->OutputMode == AUGMENTED)
     {
-      const vtkIdType m = points->GetNumberOfPoints();
-      std::vector<unsigned char> merged =
-        vtkPointCloudUtilities::GetFlags(points->GetPointData()->GetArray("Inserted"), m, 0);
-      const std::vector<unsigned char> frozen =
-        vtkPointCloudUtilities::GetFlags(points->GetPointData()->GetArray("Frozen"), m, 0);
-      for (vtkIdType i = 0; i < m; ++i)
-      {
-        merged[i] = merged[i] && !frozen[i];
-      }
-      ProjectFarPoints(points, merged, particles, scanned, h, reach);
-    }
-    const vtkIdType k = particles->GetNumberOfPoints();
-    std::vector<unsigned char> free =
-      vtkPointCloudUtilities::GetFlags(particles->GetPointData()->GetArray("Frozen"), k, 0);
-    for (unsigned char& flag : free)
-    {
-      flag = !flag;
+      ProjectFarPoints(points, true, surface, scanned, h, reach);
     }
     this->NumberOfProjectedParticles =
-      ProjectFarPoints(particles, free, particles, scanned, h, reach);
+      ProjectFarPoints(particles, false, surface, scanned, h, reach);
     if (this->CheckAbort())
     {
       return 1;
