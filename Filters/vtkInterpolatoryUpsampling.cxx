@@ -49,7 +49,7 @@ constexpr double MaximumSlope = 1.0;
 
 // Centres whose proposals are computed together: bounds the proposal buffer (NumberOfNeighbors
 // slots per centre) however many centres a round has.
-constexpr vtkIdType BlockSize = 16384;
+constexpr vtkIdType BlockSize = 4096;
 
 // The first neighbour search radius of a new centre: this many times its distance to the nearest
 // point when it was proposed (about the spacing after its round), which usually holds its
@@ -63,6 +63,21 @@ struct Proposal
   double X[3];
   double N[3];
   double Nearest;
+};
+
+// A proposal's place in the acceptance order: its negated Nearest, then its slot (centre
+// number x NumberOfNeighbors + triangle number, unique); Index is its place in the proposals.
+struct AcceptanceKey
+{
+  double NegatedNearest;
+  vtkIdType Slot;
+  vtkIdType Index;
+
+  bool operator<(const AcceptanceKey& other) const
+  {
+    return this->NegatedNearest < other.NegatedNearest ||
+      (this->NegatedNearest == other.NegatedNearest && this->Slot < other.Slot);
+  }
 };
 
 double Distance2(const double* a, const double* b)
@@ -274,10 +289,35 @@ int vtkInterpolatoryUpsampling::RequestData(
     std::vector<double> radii = searchRadii;
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, radii[radii.size() / 2]);
+    // The proposals read their neighbours' coordinates and normals in the grid's bucket order,
+    // where neighbours lie together (at their ids, scattered over every point so far, the loads
+    // were a third of the proposals' time in the final refinement), and the centres are visited
+    // in that order too, so that consecutive centres share their buckets: (sorted index, centre).
+    std::vector<double> sortedNormals(normals.size());
+    std::vector<std::pair<vtkIdType, vtkIdType>> visits(centres.size());
+    {
+      std::vector<vtkIdType> rank(grid.Ids.size());
+      vtkSMPTools::For(0, static_cast<vtkIdType>(grid.Ids.size()),
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType s = begin; s < end; ++s)
+          {
+            std::copy_n(&normals[3 * grid.Ids[s]], 3, &sortedNormals[3 * s]);
+            rank[grid.Ids[s]] = s;
+          }
+        });
+      for (std::size_t i = 0; i < centres.size(); ++i)
+      {
+        visits[i] = { rank[centres[i]], static_cast<vtkIdType>(i) };
+      }
+    }
+    SortInParallel(visits);
 
-    // Proposals of every centre, from the points of the previous rounds only, in slots
-    // (centre, triangle) so that their order does not depend on the threads.
+    // Proposals of every centre, from the points of the previous rounds only, each with its
+    // slot (centre, triangle) as the tie-break of the acceptance order, so that the order does
+    // not depend on the threads nor on the visits.
     proposals.clear();
+    std::vector<AcceptanceKey> keys;
     const vtkIdType numberOfCentres = static_cast<vtkIdType>(centres.size());
     block.resize(static_cast<std::size_t>(std::min(BlockSize, numberOfCentres) * slots));
     for (vtkIdType first = 0; first < numberOfCentres; first += BlockSize)
@@ -303,10 +343,12 @@ int vtkInterpolatoryUpsampling::RequestData(
             {
               slot[s].Nearest = -1.0;
             }
-            const vtkIdType c = centres[i];
-            const double* x = &xyz[3 * c];
-            const double* n = &normals[3 * c];
-            grid.Nearest(x, static_cast<std::size_t>(slots + 1), searchRadii[i], scratch.Nearest);
+            // Sorted indices from here on.
+            const vtkIdType c = visits[i].first;
+            const double* x = &grid.Coordinates[3 * c];
+            const double* n = &sortedNormals[3 * c];
+            grid.NearestSorted(x, static_cast<std::size_t>(slots + 1),
+              searchRadii[visits[i].second], scratch.Nearest);
             scratch.Ids.clear();
             for (const auto& q : scratch.Nearest)
             {
@@ -317,15 +359,15 @@ int vtkInterpolatoryUpsampling::RequestData(
               ? std::sqrt(scratch.Nearest.back().first)
               : std::numeric_limits<double>::infinity();
             scratch.Triangles.clear();
-            pcc::OneRing(x, n, xyz.data(), normals.data(), scratch.Ids.data(), scratch.Ids.size(),
-              ringOptions, scratch.Ring, scratch.Triangles);
+            pcc::OneRing(x, n, grid.Coordinates.data(), sortedNormals.data(), scratch.Ids.data(),
+              scratch.Ids.size(), ringOptions, scratch.Ring, scratch.Triangles);
             // At most one triangle per ring neighbour, and the centre is not in its own ring.
             const std::size_t count =
               std::min(scratch.Triangles.size(), static_cast<std::size_t>(slots));
             for (std::size_t t = 0; t < count; ++t)
             {
-              const double* a = &xyz[3 * scratch.Triangles[t].first];
-              const double* b = &xyz[3 * scratch.Triangles[t].second];
+              const double* a = &grid.Coordinates[3 * scratch.Triangles[t].first];
+              const double* b = &grid.Coordinates[3 * scratch.Triangles[t].second];
               if (target > 0.0 &&
                 std::sqrt(Distance2(x, a)) + std::sqrt(Distance2(a, b)) +
                     std::sqrt(Distance2(b, x)) <=
@@ -334,8 +376,8 @@ int vtkInterpolatoryUpsampling::RequestData(
                 continue;
               }
               const pcc::PNTriangle patch(Vector(x), Vector(a), Vector(b), Vector(n),
-                Vector(&normals[3 * scratch.Triangles[t].first]),
-                Vector(&normals[3 * scratch.Triangles[t].second]));
+                Vector(&sortedNormals[3 * scratch.Triangles[t].first]),
+                Vector(&sortedNormals[3 * scratch.Triangles[t].second]));
               Eigen::Vector3d normal;
               if (!patch.Normal(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, normal))
               {
@@ -353,7 +395,7 @@ int vtkInterpolatoryUpsampling::RequestData(
               double d2 = std::numeric_limits<double>::infinity();
               for (vtkIdType q : scratch.Ids)
               {
-                d2 = std::min(d2, Distance2(p.X, &xyz[3 * q]));
+                d2 = std::min(d2, Distance2(p.X, &grid.Coordinates[3 * q]));
               }
               if (std::sqrt(d2) > reach - std::sqrt(Distance2(p.X, x)))
               {
@@ -376,6 +418,9 @@ int vtkInterpolatoryUpsampling::RequestData(
       {
         if (block[s].Nearest >= 0.0)
         {
+          const vtkIdType centre = visits[first + static_cast<vtkIdType>(s) / slots].second;
+          keys.push_back({ -block[s].Nearest, centre * slots + static_cast<vtkIdType>(s) % slots,
+            static_cast<vtkIdType>(proposals.size()) });
           proposals.push_back(block[s]);
         }
       }
@@ -383,6 +428,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     // Released before the ranking and its grid: with the coordinates of every point and the
     // proposals, the two grids would be the peak of the memory use.
     grid = pcc::BucketedPoints();
+    std::vector<double>().swap(sortedNormals);
     std::vector<Proposal>().swap(block);
     if (proposals.empty())
     {
@@ -392,18 +438,13 @@ int vtkInterpolatoryUpsampling::RequestData(
     // Acceptance order: farthest from the existing points first, ties by slot. A total order,
     // so the sorted sequence is unique.
     const vtkIdType numberOfProposals = static_cast<vtkIdType>(proposals.size());
-    std::vector<std::pair<double, vtkIdType>> keys(proposals.size());
-    for (vtkIdType r = 0; r < numberOfProposals; ++r)
-    {
-      keys[r] = { -proposals[r].Nearest, r };
-    }
     SortInParallel(keys);
     std::vector<vtkIdType> order(proposals.size());
     for (vtkIdType r = 0; r < numberOfProposals; ++r)
     {
-      order[r] = keys[r].second;
+      order[r] = keys[r].Index;
     }
-    std::vector<std::pair<double, vtkIdType>>().swap(keys);
+    std::vector<AcceptanceKey>().swap(keys);
     std::vector<double> ranked(3 * proposals.size());
     for (vtkIdType r = 0; r < numberOfProposals; ++r)
     {

@@ -223,20 +223,46 @@ vtkSmartPointer<vtkPolyData> NextParticles(
   return next;
 }
 
-// Whether each point of `set` lies within `reach` of a point of `scanned`'s data set.
-std::vector<unsigned char> WithinReach(
-  vtkPolyData* set, vtkStaticPointLocator* scanned, double reach)
+// The scanned points (P after pass 0's outlier removal), for the distance queries of the reach,
+// the confidence and the far projection: hundreds of thousands a consolidation, most from points
+// near the scan, so they search growing balls from a quarter of h (BucketedPoints::
+// NearestDistance2). vtkStaticPointLocator::FindClosestPointWithinRadius read every point within
+// the reach (1.5 h, thousands) and was 4 % of a consolidation.
+struct ScannedPoints
+{
+  pcc::BucketedPoints Grid;
+  double Start = 0.0;
+
+  ScannedPoints() = default;
+  ScannedPoints(vtkPolyData* points, double h)
+    : Grid(vtkPointCloudUtilities::BucketPoints(
+        vtkPointCloudUtilities::GetCoordinates(points->GetPoints()), 0.25 * h))
+    , Start(0.25 * h)
+  {
+  }
+  /// The squared distance from x to the nearest scanned point, infinity beyond `radius`.
+  double Distance2(const double x[3], double radius) const
+  {
+    return this->Grid.NearestDistance2(x, radius, this->Start);
+  }
+  bool Within(const double x[3], double radius) const
+  {
+    return this->Distance2(x, radius) <= radius * radius;
+  }
+};
+
+// Whether each point of `set` lies within `reach` of a scanned point.
+std::vector<unsigned char> WithinReach(vtkPolyData* set, const ScannedPoints& scanned, double reach)
 {
   std::vector<unsigned char> inside(static_cast<std::size_t>(set->GetNumberOfPoints()), 0);
   vtkSMPTools::For(0, set->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
-      double d2 = 0.0;
       for (vtkIdType i = begin; i < end; ++i)
       {
         set->GetPoint(i, x);
-        inside[i] = scanned->FindClosestPointWithinRadius(reach, x, d2) >= 0;
+        inside[i] = scanned.Within(x, reach);
       }
     });
   return inside;
@@ -266,7 +292,7 @@ vtkSmartPointer<vtkPolyData> Extract(vtkPolyData* set, const std::vector<unsigne
 
 // The points of `set` (with their point data) within `reach` of a scanned point.
 vtkSmartPointer<vtkPolyData> KeepWithinReach(
-  vtkPolyData* set, vtkStaticPointLocator* scanned, double reach)
+  vtkPolyData* set, const ScannedPoints& scanned, double reach)
 {
   return Extract(set, WithinReach(set, scanned, reach));
 }
@@ -321,7 +347,7 @@ vtkSmartPointer<vtkPolyData> RemoveIsolated(vtkPolyData* points, vtkIdType& remo
 // `moved` (the repulsion's output, in the order of `before`) with every particle carried beyond
 // `reach` of a scanned point put back where it was in `before`.
 void HoldWithinReach(
-  vtkPolyData* moved, vtkPolyData* before, vtkStaticPointLocator* scanned, double reach)
+  vtkPolyData* moved, vtkPolyData* before, const ScannedPoints& scanned, double reach)
 {
   const std::vector<unsigned char> inside = WithinReach(moved, scanned, reach);
   vtkNew<vtkPoints> xyz;
@@ -348,7 +374,7 @@ void HoldWithinReach(
 constexpr double ConfidenceScale = 0.2;
 
 // `particles` with the array "Confidence" (see ConfidenceScale) from the scanned points.
-void AddScanConfidence(vtkPolyData* particles, vtkStaticPointLocator* scanned, double h)
+void AddScanConfidence(vtkPolyData* particles, const ScannedPoints& scanned, double h)
 {
   vtkNew<vtkDoubleArray> confidence;
   confidence->SetName("Confidence");
@@ -362,11 +388,7 @@ void AddScanConfidence(vtkPolyData* particles, vtkStaticPointLocator* scanned, d
       for (vtkIdType i = begin; i < end; ++i)
       {
         particles->GetPoint(i, x);
-        double d2 = 0.0;
-        if (scanned->FindClosestPointWithinRadius(farthest, x, d2) < 0)
-        {
-          d2 = farthest * farthest;
-        }
+        const double d2 = std::min(scanned.Distance2(x, farthest), farthest * farthest);
         confidence->SetValue(i, std::exp(-d2 / scale2));
       }
     });
@@ -411,7 +433,7 @@ struct FarSurface
   std::vector<double> Confidence;
 };
 
-FarSurface MakeFarSurface(vtkPolyData* particles, vtkStaticPointLocator* scanned, double h)
+FarSurface MakeFarSurface(vtkPolyData* particles, const ScannedPoints& scanned, double h)
 {
   const vtkIdType n = particles->GetNumberOfPoints();
   AddScanConfidence(particles, scanned, h);
@@ -436,7 +458,7 @@ FarSurface MakeFarSurface(vtkPolyData* particles, vtkStaticPointLocator* scanned
 // h from the scan move onto the wide quadrics of `surface`; their normals, where `target` has
 // them, become the quadric's. Returns how many moved.
 vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurface& surface,
-  vtkStaticPointLocator* scanned, double h, double reach)
+  const ScannedPoints& scanned, double h, double reach)
 {
   const vtkIdType m = target->GetNumberOfPoints();
   const std::vector<unsigned char> frozen =
@@ -460,12 +482,10 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurf
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
-      double d2 = 0.0;
       for (vtkIdType i = begin; i < end; ++i)
       {
         target->GetPoint(i, x);
-        if (frozen[i] || (insertedOnly && !inserted[i]) ||
-          scanned->FindClosestPointWithinRadius(FarDistance * h, x, d2) >= 0)
+        if (frozen[i] || (insertedOnly && !inserted[i]) || scanned.Within(x, FarDistance * h))
         {
           continue;
         }
@@ -483,7 +503,7 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurf
         }
         const double move = std::sqrt(pcc::detail::Distance2(x, y));
         changed[i] = projected && move <= FarMove * h && move > FarSignificance * residual &&
-          (reach <= 0.0 || scanned->FindClosestPointWithinRadius(reach, y, d2) >= 0);
+          (reach <= 0.0 || scanned.Within(y, reach));
       }
     });
   const vtkIdType count = std::count(changed.begin(), changed.end(), 1);
@@ -651,9 +671,9 @@ int vtkIterativeConsolidation::RequestData(
   double h = this->SupportRadius;
   double lavg = 0.0;
   vtkIdType inliers = n;
-  // The scanned points after the outlier removal (P after pass 0; `points` grows, this locator
-  // keeps its data set): the reach is measured from them.
-  vtkSmartPointer<vtkStaticPointLocator> scanned;
+  // The scanned points after the outlier removal (a copy of P after pass 0; `points` grows): the
+  // reach is measured from them.
+  ScannedPoints scanned;
   double reach = 0.0;
   const auto fail = [&](int pass, Stage stage, const std::string& message)
   {
@@ -782,7 +802,7 @@ int vtkIterativeConsolidation::RequestData(
     if (pass == 0)
     {
       inliers = points->GetNumberOfPoints();
-      scanned = vtkPointCloudUtilities::NewLocator(points);
+      scanned = ScannedPoints(points, h);
       reach = this->ReachFactor * h;
     }
     if (this->CheckAbort())
@@ -935,7 +955,7 @@ int vtkIterativeConsolidation::RequestData(
   {
     // P and the scanned points are not needed here: released before the refinement, the peak.
     points = nullptr;
-    scanned = nullptr;
+    scanned = ScannedPoints();
     vtkNew<vtkInterpolatoryUpsampling> refinement;
     refinement->SetInputData(particles);
     refinement->SetSupportRadius(h);

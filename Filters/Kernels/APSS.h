@@ -49,6 +49,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace pcc
 {
@@ -95,6 +96,15 @@ inline double APSSWeightScaled(double r2, double h2, double inverseH2)
   const double t2 = t * t;
   return t2 * t2;
 }
+
+/// A candidate with positive weight, as a fit's first walk found it: its offset from the query,
+/// its weight (confidence included) and its unit normal.
+struct WeightedOffset
+{
+  double Offset[3];
+  double Weight;
+  const double* Normal;
+};
 } // namespace detail
 
 /**
@@ -538,6 +548,11 @@ APSSQuadricFitResult APSSQuadricFit(
   const double h2 = h * h;
   const double inverseH2 = 1.0 / h2;
   Eigen::Vector3d nbar = Eigen::Vector3d::Zero();
+  // The weighted points of the first walk, for the second: a third of the candidates of a
+  // repulsion's gathered lists have no weight, and the distances and weights were a third of the
+  // fit's time. Per thread, reused: the fit runs millions of times a consolidation.
+  thread_local std::vector<detail::WeightedOffset> weighted;
+  weighted.clear();
   candidates(
     [&](std::int64_t k, const double* p)
     {
@@ -546,11 +561,12 @@ APSSQuadricFitResult APSSQuadricFit(
         detail::APSSWeightScaled(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], h2, inverseH2);
       if (w > 0.0)
       {
-        ++fit.NumberOfPoints;
         const double* m = points.Normals + 3 * k;
         nbar += w * Eigen::Vector3d(m[0], m[1], m[2]);
+        weighted.push_back({ { y[0], y[1], y[2] }, w, m });
       }
     });
+  fit.NumberOfPoints = static_cast<int>(weighted.size());
   const double norm = nbar.norm();
   if (fit.NumberOfPoints < APSSQuadricMinimumPoints || !(norm > 0.0) || !std::isfinite(norm))
   {
@@ -574,50 +590,46 @@ APSSQuadricFitResult APSSQuadricFit(
   const Eigen::Vector3d as = a / h;
   const Eigen::Vector3d bs = b / h;
   const Eigen::Vector3d ns = n / h;
-  candidates(
-    [&](std::int64_t k, const double* p)
+  for (const detail::WeightedOffset& point : weighted)
+  {
+    const Eigen::Vector3d y(point.Offset[0], point.Offset[1], point.Offset[2]);
+    const double w = point.Weight;
+    const double u = y.dot(as);
+    const double v = y.dot(bs);
+    // w u^i v^j, by degree: 1; u v; uu uv vv; uuu uuv uvv vvv; uuuu uuuv uuvv uvvv vvvv.
+    const double wu = w * u, wv = w * v;
+    const double wuu = wu * u, wuv = wu * v, wvv = wv * v;
+    const double wuuu = wuu * u, wuuv = wuu * v, wuvv = wuv * v, wvvv = wvv * v;
+    const double terms[15] = { w, wu, wv, wuu, wuv, wvv, wuuu, wuuv, wuvv, wvvv, wuuu * u, wuuu * v,
+      wuuv * v, wuvv * v, wvvv * v };
+    for (int t = 0; t < 15; ++t)
     {
-      const Eigen::Vector3d y(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-      const double w = points.Factor(k) * detail::APSSWeightScaled(y.squaredNorm(), h2, inverseH2);
-      if (w > 0.0)
+      height[t] += terms[t];
+    }
+    const double z = y.dot(ns);
+    for (int t = 0; t < 6; ++t)
+    {
+      rhs[t] += z * terms[t];
+    }
+    // The point's normal gives the slopes there: dz/du = -m.a / m.n, dz/dv = -m.b / m.n.
+    const double* mk = point.Normal;
+    const Eigen::Vector3d m(mk[0], mk[1], mk[2]);
+    const double mn = m.dot(n);
+    if (mn > APSSQuadricSlopeCosine)
+    {
+      for (int t = 0; t < 6; ++t)
       {
-        const double u = y.dot(as);
-        const double v = y.dot(bs);
-        // w u^i v^j, by degree: 1; u v; uu uv vv; uuu uuv uvv vvv; uuuu uuuv uuvv uvvv vvvv.
-        const double wu = w * u, wv = w * v;
-        const double wuu = wu * u, wuv = wu * v, wvv = wv * v;
-        const double wuuu = wuu * u, wuuv = wuu * v, wuvv = wuv * v, wvvv = wvv * v;
-        const double terms[15] = { w, wu, wv, wuu, wuv, wvv, wuuu, wuuv, wuvv, wvvv, wuuu * u,
-          wuuu * v, wuuv * v, wuvv * v, wvvv * v };
-        for (int t = 0; t < 15; ++t)
-        {
-          height[t] += terms[t];
-        }
-        const double z = y.dot(ns);
-        for (int t = 0; t < 6; ++t)
-        {
-          rhs[t] += z * terms[t];
-        }
-        // The point's normal gives the slopes there: dz/du = -m.a / m.n, dz/dv = -m.b / m.n.
-        const double* mk = points.Normals + 3 * k;
-        const Eigen::Vector3d m(mk[0], mk[1], mk[2]);
-        const double mn = m.dot(n);
-        if (mn > APSSQuadricSlopeCosine)
-        {
-          for (int t = 0; t < 6; ++t)
-          {
-            slope[t] += terms[t];
-          }
-          const double ga = -m.dot(a) / mn;
-          const double gb = -m.dot(b) / mn;
-          rhs[1] += w * ga;
-          rhs[2] += w * gb;
-          rhs[3] += 2.0 * wu * ga;
-          rhs[4] += wv * ga + wu * gb;
-          rhs[5] += 2.0 * wv * gb;
-        }
+        slope[t] += terms[t];
       }
-    });
+      const double ga = -m.dot(a) / mn;
+      const double gb = -m.dot(b) / mn;
+      rhs[1] += w * ga;
+      rhs[2] += w * gb;
+      rhs[3] += 2.0 * wu * ga;
+      rhs[4] += wv * ga + wu * gb;
+      rhs[5] += 2.0 * wv * gb;
+    }
+  }
   // Height monomials: 0 1, 1 u, 2 v, 3 uu, 4 uv, 5 vv, 6 uuu, 7 uuv, 8 uvv, 9 vvv, 10 uuuu,
   // 11 uuuv, 12 uuvv, 13 uvvv, 14 vvvv; slope monomials 0-5 likewise.
   const double* hm = height;

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -115,6 +116,23 @@ struct BucketedPoints
   void Nearest(const double x[3], std::size_t count, double radius,
     std::vector<std::pair<double, std::int64_t>>& nearest) const
   {
+    this->NearestBy(x, count, radius, nearest, [this](std::int64_t s) { return this->Ids[s]; });
+  }
+
+  /// Nearest with sorted indices instead of input ids (ties broken by sorted index): for a
+  /// caller that then reads the points' data in bucket order, which neighbours share, instead of
+  /// at scattered ids.
+  void NearestSorted(const double x[3], std::size_t count, double radius,
+    std::vector<std::pair<double, std::int64_t>>& nearest) const
+  {
+    this->NearestBy(x, count, radius, nearest, [](std::int64_t s) { return s; });
+  }
+
+  /// Nearest, naming each point by key(sorted index).
+  template<typename Key>
+  void NearestBy(const double x[3], std::size_t count, double radius,
+    std::vector<std::pair<double, std::int64_t>>& nearest, Key&& key) const
+  {
     nearest.clear();
     count = std::min(count, this->Ids.size());
     if (count == 0)
@@ -151,7 +169,7 @@ struct BucketedPoints
           const double d2 = dx * dx + dy * dy + dz * dz;
           if (d2 <= r2)
           {
-            nearest.emplace_back(d2, this->Ids[s]);
+            nearest.emplace_back(d2, key(s));
           }
         });
       // Negated: a NaN coordinate stops too.
@@ -166,6 +184,41 @@ struct BucketedPoints
     std::nth_element(nearest.begin(), nearest.begin() + (count - 1), nearest.end());
     nearest.resize(count);
     std::sort(nearest.begin(), nearest.end());
+  }
+
+  /**
+   * The squared distance from x to the nearest point within `radius` of it, or infinity when
+   * there is none. Walks balls of growing radius, from `start` (> 0) doubling up to `radius`: a
+   * ball that holds a point holds the nearest, so a query near the points reads a few buckets
+   * (a walk of the whole radius, or vtkStaticPointLocator::FindClosestPointWithinRadius, reads
+   * every point within it: thousands when it is the consolidation's reach).
+   */
+  double NearestDistance2(const double x[3], double radius, double start) const
+  {
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (double r = std::min(start, radius);; r = std::min(2.0 * r, radius))
+    {
+      double nearest = r * r;
+      bool found = false;
+      this->Near(x, r)(
+        [&](std::int64_t, const double* p)
+        {
+          const double dx = p[0] - x[0];
+          const double dy = p[1] - x[1];
+          const double dz = p[2] - x[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 <= nearest)
+          {
+            nearest = d2;
+            found = true;
+          }
+        });
+      // Negated: a NaN radius stops too.
+      if (found || !(r < radius))
+      {
+        return found ? nearest : infinity;
+      }
+    }
   }
 
   /// The bucket index of coordinate x on `axis`, after moving x by a millionth of a bucket in

@@ -202,7 +202,9 @@ TEST(BucketedPoints, NearestEqualsBruteForce)
 {
   // Points on a flat sheet (one bucket across), with exact duplicates (ties broken by id) and a
   // far cluster; queries on points, between them and outside the grid, with start radii from 0
-  // (one bucket) to far beyond the grid: always the k nearest by (distance, id).
+  // (one bucket) to far beyond the grid: always the k nearest by (distance, id); by (distance,
+  // sorted index) for NearestSorted. And NearestDistance2: the nearest's squared distance within
+  // the radius, infinity beyond, for any start.
   std::vector<double> xyz;
   for (int i = 0; i < 3000; ++i)
   {
@@ -222,6 +224,7 @@ TEST(BucketedPoints, NearestEqualsBruteForce)
   ASSERT_EQ(grid.Divisions[2], 1);
   std::vector<std::pair<double, std::int64_t>> got;
   std::vector<std::pair<double, std::int64_t>> expected;
+  std::vector<std::pair<double, std::int64_t>> expectedSorted;
   int checked = 0;
   for (int q = 0; q < 60; ++q)
   {
@@ -232,6 +235,7 @@ TEST(BucketedPoints, NearestEqualsBruteForce)
     {
       std::copy_n(&xyz[3 * (11 * q)], 3, x);
     }
+    double nearest2 = 0.0;
     for (std::size_t k : { std::size_t(1), std::size_t(13), std::size_t(40), n + 5 })
     {
       expected.clear();
@@ -242,12 +246,40 @@ TEST(BucketedPoints, NearestEqualsBruteForce)
           d[0] * d[0] + d[1] * d[1] + d[2] * d[2], static_cast<std::int64_t>(i));
       }
       std::sort(expected.begin(), expected.end());
+      expectedSorted.clear();
+      for (std::size_t s = 0; s < n; ++s)
+      {
+        const double* p = &grid.Coordinates[3 * s];
+        const double d[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+        expectedSorted.emplace_back(
+          d[0] * d[0] + d[1] * d[1] + d[2] * d[2], static_cast<std::int64_t>(s));
+      }
+      std::sort(expectedSorted.begin(), expectedSorted.end());
+      nearest2 = expected.front().first;
       expected.resize(std::min(k, n));
+      expectedSorted.resize(std::min(k, n));
       for (double radius : { 0.0, 0.001, 0.08, 100.0 })
       {
         grid.Nearest(x, k, radius, got);
         EXPECT_EQ(got, expected) << "query " << q << " k " << k << " radius " << radius;
+        grid.NearestSorted(x, k, radius, got);
+        EXPECT_EQ(got, expectedSorted) << "query " << q << " k " << k << " radius " << radius;
         ++checked;
+      }
+    }
+    for (double radius : { 0.001, 0.03, 0.3, 100.0 })
+    {
+      for (double start : { 0.0005, 0.02, 1000.0 })
+      {
+        const double d2 = grid.NearestDistance2(x, radius, start);
+        if (nearest2 <= radius * radius)
+        {
+          EXPECT_EQ(d2, nearest2) << "query " << q << " radius " << radius << " start " << start;
+        }
+        else
+        {
+          EXPECT_EQ(d2, std::numeric_limits<double>::infinity()) << "query " << q;
+        }
       }
     }
   }
