@@ -114,6 +114,32 @@ struct HasRuns<Candidates,
 };
 
 /**
+ * Wraps a ForEachWeight callback that may also be called with weight 0, for a candidate beyond the
+ * cut-off or the centre itself, and then adds nothing (x + 0 w = x to the bit): the walk then
+ * calls it for every candidate of a run without a branch. The branch on the weight, a third of
+ * whose candidates fail it in no pattern the predictor learns, was 11 % of a WLOP run.
+ */
+template<typename F>
+struct ZeroWeightSafe
+{
+  F Function;
+
+  template<typename... Arguments>
+  void operator()(Arguments&&... arguments) const
+  {
+    this->Function(std::forward<Arguments>(arguments)...);
+  }
+};
+template<typename F>
+struct IsZeroWeightSafe : std::false_type
+{
+};
+template<typename F>
+struct IsZeroWeightSafe<ZeroWeightSafe<F>> : std::true_type
+{
+};
+
+/**
  * The walk every WLOP sum is made of. For every candidate l other than `self` closer than
  * WLOPCutoff(h) to c, in candidate order: its weight w_l = weigh(theta_l, r_l^2, l), then
  * f(l, xyz pointer, w_l). Returns `sum` plus the weights, added in that order.
@@ -187,7 +213,11 @@ double ForEachWeight(const double* c, std::int64_t self, const Candidates& candi
           for (std::int64_t b = 0; b < count; ++b)
           {
             running += weight[b];
-            if (weight[b] > 0.0)
+            if constexpr (IsZeroWeightSafe<std::decay_t<F>>::value)
+            {
+              f(start + b, xyz + 3 * b, weight[b]);
+            }
+            else if (weight[b] > 0.0)
             {
               f(start + b, xyz + 3 * b, weight[b]);
             }
@@ -254,7 +284,9 @@ struct Theta
 template<typename Candidates>
 double WLOPDensity(const double* c, std::int64_t self, const Candidates& candidates, double h)
 {
-  return WLOPDensity(c, self, candidates, h, [](std::int64_t, double) {});
+  const auto none = [](std::int64_t, const double*, double) {};
+  return detail::ForEachWeight(
+    c, self, candidates, h, detail::Theta{}, detail::ZeroWeightSafe<decltype(none)>{ none }, 1.0);
 }
 
 /// WLOPDensity that also hands each term to `term(l, theta)`, in candidate order (a caller keeps
@@ -297,13 +329,14 @@ bool WLOPAttraction(const double x[3], const Candidates& candidates, const doubl
   double sum[3] = { 0.0, 0.0, 0.0 };
   const auto weigh = [&](double theta, double r2, std::int64_t j)
   { return theta / ((density ? density[j] : 1.0) * std::max(std::sqrt(r2), rMin)); };
-  const double weightSum = detail::ForEachWeight(x, -1, candidates, h, weigh,
-    [&](std::int64_t, const double* p, double weight)
-    {
-      sum[0] += weight * p[0];
-      sum[1] += weight * p[1];
-      sum[2] += weight * p[2];
-    });
+  const auto add = [&](std::int64_t, const double* p, double weight)
+  {
+    sum[0] += weight * p[0];
+    sum[1] += weight * p[1];
+    sum[2] += weight * p[2];
+  };
+  const double weightSum = detail::ForEachWeight(
+    x, -1, candidates, h, weigh, detail::ZeroWeightSafe<decltype(add)>{ add });
   for (int c = 0; c < 3; ++c)
   {
     result[c] = weightSum > 0.0 ? sum[c] / weightSum : x[c];
