@@ -218,11 +218,17 @@ int vtkWLOPFilter::RequestData(
   if (this->UseInputDensity)
   {
     inputDensity.resize(static_cast<std::size_t>(numberOfPoints));
-    vtkSMPTools::For(0, numberOfPoints,
+    // Ranges of sorted indices, each pair within one weighed once (pcc::WLOPDensities): two per
+    // thread, so that a thread whose ranges are denser has less left to wait for. The densities
+    // do not depend on the ranges. Abort between ranges (a range of the 200k-point scan's input
+    // takes a quarter of a second).
+    const vtkIdType ranges = std::min<vtkIdType>(
+      numberOfPoints, 2 * std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+    vtkSMPTools::For(0, ranges, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
-        for (vtkIdType s = begin; s < end; ++s)
+        for (vtkIdType r = begin; r < end; ++r)
         {
           if (designated)
           {
@@ -232,8 +238,8 @@ int vtkWLOPFilter::RequestData(
           {
             return;
           }
-          const double* p = &inputGrid.Coordinates[3 * s];
-          inputDensity[s] = pcc::WLOPDensity(p, s, inputGrid.Near(p, cutoff), h);
+          pcc::WLOPDensities(inputGrid, h, r * numberOfPoints / ranges,
+            (r + 1) * numberOfPoints / ranges, inputDensity.data());
         }
       });
     if (this->CheckAbort())

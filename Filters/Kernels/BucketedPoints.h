@@ -56,19 +56,22 @@ struct BucketedPoints
     void Runs(F&& f) const
     {
       const BucketedPoints& g = *this->Grid;
+      const Axis x = g.GetAxis(0);
+      const Axis y = g.GetAxis(1);
+      const Axis z = g.GetAxis(2);
       const std::int64_t row = g.Divisions[0];
       const std::int64_t slab = row * g.Divisions[1];
       const double r2 = this->Radius * this->Radius;
-      const int lowK = g.Index(this->Center[2] - this->Radius, 2, -1);
-      const int highK = g.Index(this->Center[2] + this->Radius, 2, 1);
-      const int lowJ = g.Index(this->Center[1] - this->Radius, 1, -1);
-      const int highJ = g.Index(this->Center[1] + this->Radius, 1, 1);
+      const int lowK = z.Index(this->Center[2] - this->Radius, -1);
+      const int highK = z.Index(this->Center[2] + this->Radius, 1);
+      const int lowJ = y.Index(this->Center[1] - this->Radius, -1);
+      const int highJ = y.Index(this->Center[1] + this->Radius, 1);
       for (int k = lowK; k <= highK; ++k)
       {
-        const double dz = g.Gap(this->Center[2], k, 2);
+        const double dz = z.Gap(this->Center[2], k);
         for (int j = lowJ; j <= highJ; ++j)
         {
-          const double dy = g.Gap(this->Center[1], j, 1);
+          const double dy = y.Gap(this->Center[1], j);
           const double rest = r2 - dy * dy - dz * dz;
           if (rest < 0.0)
           {
@@ -76,8 +79,8 @@ struct BucketedPoints
           }
           const double chord = std::sqrt(rest);
           const std::int64_t base = j * row + k * slab;
-          const std::int64_t begin = g.Offsets[base + g.Index(this->Center[0] - chord, 0, -1)];
-          const std::int64_t end = g.Offsets[base + g.Index(this->Center[0] + chord, 0, 1) + 1];
+          const std::int64_t begin = g.Offsets[base + x.Index(this->Center[0] - chord, -1)];
+          const std::int64_t end = g.Offsets[base + x.Index(this->Center[0] + chord, 1) + 1];
           if (begin < end)
           {
             f(begin, end, g.Coordinates.data() + 3 * begin);
@@ -221,32 +224,48 @@ struct BucketedPoints
     }
   }
 
-  /// The bucket index of coordinate x on `axis`, after moving x by a millionth of a bucket in
-  /// the direction `side` (-1 or 1; see the file comment; 0: the bucket x falls in).
-  int Index(double x, int axis, int side) const
+  /// One axis of the grid, with the bucket size and the margin (a millionth of a bucket; see the
+  /// file comment) worked out: a walk takes them once, for every row it visits (their divisions
+  /// were a tenth of the particle grids' walks, whose rows hold one or two points).
+  struct Axis
   {
-    const double margin =
-      this->InverseSpacing[axis] > 0.0 ? 1e-6 / this->InverseSpacing[axis] : 0.0;
-    const double t = (x + side * margin - this->Origin[axis]) * this->InverseSpacing[axis];
-    // Compared as doubles first: a far coordinate must not overflow the int conversion.
-    if (!(t > 0.0))
-    {
-      return 0;
-    }
-    return t >= this->Divisions[axis] ? this->Divisions[axis] - 1 : static_cast<int>(t);
-  }
+    double Origin;
+    double InverseSpacing;
+    double Size;   ///< 1 / InverseSpacing (0 on a flat axis)
+    double Margin; ///< 1e-6 / InverseSpacing (0 on a flat axis)
+    int Divisions;
 
-  /// Distance from coordinate x to bucket slab `i` on `axis` (0 inside it), less the margin.
-  double Gap(double x, int i, int axis) const
-  {
-    if (!(this->InverseSpacing[axis] > 0.0))
+    /// The bucket index of coordinate x, after moving x by the margin in the direction `side`
+    /// (-1 or 1; 0: the bucket x falls in).
+    int Index(double x, int side) const
     {
-      return 0.0;
+      const double t = (x + side * this->Margin - this->Origin) * this->InverseSpacing;
+      // Compared as doubles first: a far coordinate must not overflow the int conversion.
+      if (!(t > 0.0))
+      {
+        return 0;
+      }
+      return t >= this->Divisions ? this->Divisions - 1 : static_cast<int>(t);
     }
-    const double size = 1.0 / this->InverseSpacing[axis];
-    const double low = this->Origin[axis] + i * size;
-    const double gap = std::max({ low - x, x - (low + size), 0.0 });
-    return std::max(gap - 1e-6 * size, 0.0);
+
+    /// Distance from coordinate x to bucket slab `i` (0 inside it), less the margin.
+    double Gap(double x, int i) const
+    {
+      if (!(this->InverseSpacing > 0.0))
+      {
+        return 0.0;
+      }
+      const double low = this->Origin + i * this->Size;
+      const double gap = std::max({ low - x, x - (low + this->Size), 0.0 });
+      return std::max(gap - 1e-6 * this->Size, 0.0);
+    }
+  };
+
+  Axis GetAxis(int axis) const
+  {
+    const double inverse = this->InverseSpacing[axis];
+    return { this->Origin[axis], inverse, inverse > 0.0 ? 1.0 / inverse : 0.0,
+      inverse > 0.0 ? 1e-6 / inverse : 0.0, this->Divisions[axis] };
   }
 };
 

@@ -24,6 +24,7 @@
 #ifndef pcc_WLOP_h
 #define pcc_WLOP_h
 
+#include "BucketedPoints.h"
 #include "Exp.h"
 
 #include <algorithm>
@@ -298,6 +299,92 @@ double WLOPDensity(
   return detail::ForEachWeight(
     c, self, candidates, h, detail::Theta{},
     [&](std::int64_t l, const double*, double theta) { term(l, theta); }, 1.0);
+}
+
+namespace detail
+{
+/// The candidates of a walk with runs, those with sorted indices in [Low, High) only.
+template<typename Candidates>
+struct ClippedRuns
+{
+  const Candidates& Walk;
+  std::int64_t Low;
+  std::int64_t High;
+
+  template<typename F>
+  void Runs(F&& f) const
+  {
+    this->Walk.Runs(
+      [&](std::int64_t begin, std::int64_t end, const double* first)
+      {
+        const std::int64_t low = std::max(begin, this->Low);
+        const std::int64_t high = std::min(end, this->High);
+        if (low < high)
+        {
+          f(low, high, first + 3 * (low - begin));
+        }
+      });
+  }
+};
+} // namespace detail
+
+/**
+ * The densities WLOPDensity(p_s, s, grid.Near(p_s, WLOPCutoff(h)), h) of the points of `grid`
+ * with sorted indices in [begin, end), to the bit, with each pair of them within the cut-off
+ * weighed once instead of twice (the input density of WLOP: the dominant single walk, 585-1100
+ * neighbours per point on the 200k-point scans). A walk visits its candidates in increasing
+ * sorted index and adds their thetas in that order; here, first each point of the range adds the
+ * thetas of the points before `begin`, then the points of the range in increasing order each
+ * add the thetas of the points after them, and hand each to the later point too when it lies in
+ * the range: every density receives the same terms in the same order. The pairs that cross the
+ * range's ends are still weighed from both sides; a caller splits the grid into a few ranges, one
+ * per task, each holding many slabs of buckets. `density` is indexed by sorted index.
+ */
+inline void WLOPDensities(
+  const BucketedPoints& grid, double h, std::int64_t begin, std::int64_t end, double* density)
+{
+  const double cutoff = WLOPCutoff(h);
+  const BucketedPoints::Axis y = grid.GetAxis(1);
+  const BucketedPoints::Axis z = grid.GetAxis(2);
+  const std::int64_t row = grid.Divisions[0];
+  const std::int64_t slab = row * grid.Divisions[1];
+  // The bucket of the last point before the range: a walk whose first row starts after it has
+  // no candidate before `begin` (most points of the range: their first pass is skipped).
+  const std::int64_t last = begin > 0 ? std::upper_bound(grid.Offsets.begin(), grid.Offsets.end(),
+                                          static_cast<std::uint32_t>(begin - 1)) -
+      grid.Offsets.begin() - 1
+                                      : -1;
+  const auto none = [](std::int64_t, const double*, double) {};
+  for (std::int64_t s = begin; s < end; ++s)
+  {
+    const double* p = &grid.Coordinates[3 * s];
+    density[s] = 1.0;
+    const std::int64_t first = z.Index(p[2] - cutoff, -1) * slab + y.Index(p[1] - cutoff, -1) * row;
+    if (first <= last)
+    {
+      const auto walk = grid.Near(p, cutoff);
+      density[s] =
+        detail::ForEachWeight(p, -1, detail::ClippedRuns<decltype(walk)>{ walk, 0, begin }, h,
+          detail::Theta{}, detail::ZeroWeightSafe<decltype(none)>{ none }, 1.0);
+    }
+  }
+  const std::int64_t size = static_cast<std::int64_t>(grid.Ids.size());
+  for (std::int64_t s = begin; s < end; ++s)
+  {
+    const double* p = &grid.Coordinates[3 * s];
+    const auto walk = grid.Near(p, cutoff);
+    // A later point beyond the range, or beyond the cut-off (theta 0), takes nothing.
+    const auto share = [&](std::int64_t l, const double*, double theta)
+    {
+      if (l < end)
+      {
+        density[l] += theta;
+      }
+    };
+    density[s] =
+      detail::ForEachWeight(p, -1, detail::ClippedRuns<decltype(walk)>{ walk, s + 1, size }, h,
+        detail::Theta{}, detail::ZeroWeightSafe<decltype(share)>{ share }, density[s]);
+  }
 }
 
 /**

@@ -469,6 +469,62 @@ TEST(WLOPFilter, BucketWalkEqualsBruteForce)
   check(NoisySphere(3000, 0.01, 2), 0.3);
 }
 
+// The input density weighs each pair once (pcc::WLOPDensities): it must equal the walk of every
+// point to the bit, for any split of the sorted points into ranges, on the lattice with points
+// on bucket faces, exact duplicates (distance 0) and a noisy sphere.
+TEST(WLOPKernel, PairwiseDensitiesEqualTheWalksToTheBit)
+{
+  std::vector<double> lattice;
+  for (int i = 0; i < 40; ++i)
+  {
+    for (int j = 0; j < 40; ++j)
+    {
+      lattice.insert(lattice.end(), { 0.025 * i, 0.025 * j, 0.0125 * ((i + j) % 3) });
+    }
+  }
+  for (int i = 0; i < 50; ++i)
+  {
+    lattice.insert(lattice.end(), &lattice[3 * (31 * i)], &lattice[3 * (31 * i)] + 3);
+  }
+  std::vector<double> sphere;
+  vtkSmartPointer<vtkPolyData> noisy = NoisySphere(3000, 0.01, 2);
+  for (vtkIdType i = 0; i < noisy->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    noisy->GetPoint(i, x);
+    sphere.insert(sphere.end(), x, x + 3);
+  }
+  int compared = 0;
+  for (const auto& [xyz, h] : { std::make_pair(lattice, 0.2), std::make_pair(sphere, 0.3) })
+  {
+    const pcc::BucketedPoints grid =
+      vtkPointCloudUtilities::BucketPoints(xyz, 0.25 * pcc::WLOPCutoff(h));
+    const std::int64_t n = static_cast<std::int64_t>(grid.Ids.size());
+    std::vector<double> walked(n);
+    for (std::int64_t s = 0; s < n; ++s)
+    {
+      const double* p = &grid.Coordinates[3 * s];
+      walked[s] = pcc::WLOPDensity(p, s, grid.Near(p, pcc::WLOPCutoff(h)), h);
+    }
+    for (std::int64_t ranges : { 1, 3, 7 })
+    {
+      std::vector<double> paired(n, -1.0);
+      for (std::int64_t r = 0; r < ranges; ++r)
+      {
+        pcc::WLOPDensities(grid, h, r * n / ranges, (r + 1) * n / ranges, paired.data());
+      }
+      for (std::int64_t s = 0; s < n; ++s)
+      {
+        ASSERT_EQ(paired[s], walked[s]) << "point " << s << " of " << n << ", " << ranges;
+        ++compared;
+      }
+    }
+    // Neighbours within the cut-off, so that the pairs were summed at all.
+    EXPECT_GT(*std::max_element(walked.begin(), walked.end()), 5.0);
+  }
+  EXPECT_EQ(compared, 3 * (1650 + 3000));
+}
+
 TEST(WLOPFilter, SameOutputForOneAndTwoThreads)
 {
   vtkSmartPointer<vtkPolyData> sphere = NoisySphere(20000, 0.01, 9);
