@@ -35,6 +35,7 @@ set(kernel_headers
   Kernels/Random.h
   Kernels/Repulsion.h
   Kernels/Statistics.h
+  Kernels/TargetClones.h
   Kernels/WLOP.h)
 
 vtk_module_add_module(PointCloudConsolidation

@@ -19,6 +19,7 @@
 #include "Kernels/BucketedPoints.h"
 #include "Kernels/Repulsion.h"
 #include "Kernels/Statistics.h"
+#include "Kernels/TargetClones.h"
 #include "Kernels/WLOP.h"
 
 #include <algorithm>
@@ -56,6 +57,103 @@ struct SurfaceCandidates
     }
   }
 };
+
+using Pairs = std::vector<std::pair<std::int64_t, double>>;
+
+// The densities of the movers [begin, end) (sorted indices `movers`), each keeping its terms in
+// `pairs` (by particle id). For the AVX2 clones (Kernels/TargetClones.h), as MoveParticles.
+PCC_AVX2_CLONES void MoverDensities(const pcc::BucketedPoints& grid, const vtkIdType* movers,
+  double h, vtkIdType begin, vtkIdType end, double* density, Pairs* pairs)
+{
+  const double cutoff = pcc::WLOPCutoff(h);
+  for (vtkIdType v = begin; v < end; ++v)
+  {
+    const vtkIdType s = movers[v];
+    const double* x = &grid.Coordinates[3 * s];
+    Pairs& own = pairs[grid.Ids[s]];
+    own.clear();
+    density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h,
+      [&](std::int64_t q, double theta) { own.emplace_back(q, theta); });
+  }
+}
+
+// What the repulsion steps of one iteration read and write (see RequestData).
+struct Moves
+{
+  const pcc::BucketedPoints& Grid;
+  const pcc::BucketedPoints& SurfaceGrid;
+  const pcc::APSSPoints& SurfacePoints;
+  const pcc::RepulsionSettings& Settings;
+  const vtkIdType* Movers;
+  const double* SortedNormals;
+  const double* Density;
+  const Pairs* ThetaPairs;
+  double Margin;
+  double Regather;
+  pcc::GatheredPoints* Gathered;
+  signed char* Anisotropic;
+  double* Next;
+  double* NextNormals;
+  unsigned char* Moved;
+};
+
+// The repulsion steps of the movers [begin, end); the largest move and the count of stuck
+// particles folded into `maximumMove` and `stuck`. Stops early when `algorithm` is aborted (the
+// designated thread checks). 4-5 % faster as AVX2 clones (Kernels/TargetClones.h).
+PCC_AVX2_CLONES void MoveParticles(const Moves& m, vtkAlgorithm* algorithm, bool designated,
+  vtkIdType begin, vtkIdType end, double& maximumMove, vtkIdType& stuck)
+{
+  const double h = m.Settings.SupportRadius;
+  const pcc::GatheredPoints* near = nullptr;
+  const auto surfaceAt = [&](const double* y)
+  {
+    return SurfaceCandidates{
+      pcc::detail::Distance2(y, near->Center) <= m.Margin * m.Margin ? near : nullptr,
+      m.SurfaceGrid.Near(y, h)
+    };
+  };
+  for (vtkIdType v = begin; v < end; ++v)
+  {
+    if (designated)
+    {
+      algorithm->CheckAbort();
+    }
+    if (algorithm->GetAbortOutput())
+    {
+      return;
+    }
+    const vtkIdType s = m.Movers[v];
+    const vtkIdType i = m.Grid.Ids[s];
+    double* y = &m.Next[3 * i];
+    double* normal = &m.NextNormals[3 * i];
+    const double* anchor = &m.Grid.Coordinates[3 * s];
+    pcc::GatheredPoints& own = m.Gathered[i];
+    if (!own.Grid || pcc::detail::Distance2(anchor, own.Center) > m.Regather * m.Regather)
+    {
+      own.Gather(m.SurfaceGrid, anchor, h + m.Margin);
+    }
+    near = &own;
+    const auto walk = [&](auto&& f)
+    {
+      for (const auto& pair : m.ThetaPairs[i])
+      {
+        f(pair.first, &m.Grid.Coordinates[3 * pair.first], pair.second);
+      }
+    };
+    const pcc::RepulsionOutcome outcome = pcc::RepulsionStep(s, m.Grid.Coordinates.data(),
+      m.SortedNormals, m.Density, pcc::WLOPThetaPairs<decltype(walk)>{ walk }, m.SurfacePoints,
+      surfaceAt, m.Settings, y, normal, &m.Anisotropic[i]);
+    if (outcome == pcc::RepulsionOutcome::Degenerate)
+    {
+      ++stuck;
+    }
+    else if (outcome == pcc::RepulsionOutcome::Moved)
+    {
+      m.Moved[i] = 1;
+    }
+    maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(anchor, y)));
+  }
+}
 
 } // namespace
 
@@ -246,7 +344,7 @@ int vtkAPSSRepulsion::RequestData(
   std::vector<pcc::GatheredPoints> gathered(static_cast<std::size_t>(n));
   // The density terms of each movable particle (neighbour's sorted index, theta), kept for its
   // repulsion term in the same iteration (WLOPThetaPairs): one exp per pair instead of two.
-  std::vector<std::vector<std::pair<std::int64_t, double>>> pairs(static_cast<std::size_t>(n));
+  std::vector<Pairs> pairs(static_cast<std::size_t>(n));
   // Each particle's choice of sphere or quadric, carried from its last step (RepulsionStep):
   // its own state, written only by its own step, so the same for any thread count.
   std::vector<signed char> anisotropic(static_cast<std::size_t>(n), -1);
@@ -272,17 +370,7 @@ int vtkAPSSRepulsion::RequestData(
     // only those that a mover's terms name (a step reads the densities of its terms alone).
     vtkSMPTools::For(0, numberOfMovers,
       [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType v = begin; v < end; ++v)
-        {
-          const vtkIdType s = movers[v];
-          const double* x = &grid.Coordinates[3 * s];
-          std::vector<std::pair<std::int64_t, double>>& own = pairs[grid.Ids[s]];
-          own.clear();
-          density[s] = pcc::WLOPDensity(x, s, grid.Near(x, cutoff), h,
-            [&](std::int64_t q, double theta) { own.emplace_back(q, theta); });
-        }
-      });
+      { MoverDensities(grid, movers.data(), h, begin, end, density.data(), pairs.data()); });
     if (needed)
     {
       vtkSMPTools::For(0, n,
@@ -322,61 +410,14 @@ int vtkAPSSRepulsion::RequestData(
 
     vtkSMPThreadLocal<double> localMaximumMove(0.0);
     vtkSMPThreadLocal<vtkIdType> localStuck(0);
+    const Moves moves{ grid, surfaceGrid, surfacePoints, settings, movers.data(),
+      sortedNormals.data(), density.data(), pairs.data(), margin, regather, gathered.data(),
+      anisotropic.data(), next.data(), nextNormals.data(), moved.data() };
     vtkSMPTools::For(0, numberOfMovers,
       [&](vtkIdType begin, vtkIdType end)
       {
-        double& maximumMove = localMaximumMove.Local();
-        vtkIdType& stuck = localStuck.Local();
-        const pcc::GatheredPoints* near = nullptr;
-        const auto surfaceAt = [&](const double* y)
-        {
-          return SurfaceCandidates{
-            pcc::detail::Distance2(y, near->Center) <= margin * margin ? near : nullptr,
-            surfaceGrid.Near(y, h)
-          };
-        };
-        const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
-        for (vtkIdType v = begin; v < end; ++v)
-        {
-          if (designated)
-          {
-            this->CheckAbort();
-          }
-          if (this->GetAbortOutput())
-          {
-            return;
-          }
-          const vtkIdType s = movers[v];
-          const vtkIdType i = grid.Ids[s];
-          double* y = &next[3 * i];
-          double* m = &nextNormals[3 * i];
-          const double* anchor = &grid.Coordinates[3 * s];
-          pcc::GatheredPoints& own = gathered[i];
-          if (!own.Grid || pcc::detail::Distance2(anchor, own.Center) > regather * regather)
-          {
-            own.Gather(surfaceGrid, anchor, h + margin);
-          }
-          near = &own;
-          const auto walk = [&](auto&& f)
-          {
-            for (const auto& pair : pairs[i])
-            {
-              f(pair.first, &grid.Coordinates[3 * pair.first], pair.second);
-            }
-          };
-          const pcc::RepulsionOutcome outcome = pcc::RepulsionStep(s, grid.Coordinates.data(),
-            sortedNormals.data(), density.data(), pcc::WLOPThetaPairs<decltype(walk)>{ walk },
-            surfacePoints, surfaceAt, settings, y, m, &anisotropic[i]);
-          if (outcome == pcc::RepulsionOutcome::Degenerate)
-          {
-            ++stuck;
-          }
-          else if (outcome == pcc::RepulsionOutcome::Moved)
-          {
-            moved[i] = 1;
-          }
-          maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(anchor, y)));
-        }
+        MoveParticles(moves, this, vtkPointCloudUtilities::IsDesignatedThread(), begin, end,
+          localMaximumMove.Local(), localStuck.Local());
       });
     if (this->CheckAbort())
     {

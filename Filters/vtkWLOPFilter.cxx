@@ -17,6 +17,7 @@
 #include "Kernels/BucketedPoints.h"
 #include "Kernels/Random.h"
 #include "Kernels/Statistics.h"
+#include "Kernels/TargetClones.h"
 #include "Kernels/WLOP.h"
 
 #include <algorithm>
@@ -60,6 +61,50 @@ std::vector<vtkIdType> Draw(vtkIdType n, vtkIdType count, std::uint64_t seed, We
   }
   std::sort(ids.begin(), ids.end());
   return ids;
+}
+
+// The hot loops, for the AVX2 clones (Kernels/TargetClones.h): 11 % of a WLOP run.
+PCC_AVX2_CLONES void InputDensities(
+  const pcc::BucketedPoints& grid, double h, std::int64_t begin, std::int64_t end, double* density)
+{
+  pcc::WLOPDensities(grid, h, begin, end, density);
+}
+
+PCC_AVX2_CLONES void ParticleDensities(
+  const pcc::BucketedPoints& particles, double h, vtkIdType begin, vtkIdType end, double* density)
+{
+  const double cutoff = pcc::WLOPCutoff(h);
+  for (vtkIdType s = begin; s < end; ++s)
+  {
+    const double* x = &particles.Coordinates[3 * s];
+    density[s] = pcc::WLOPDensity(x, s, particles.Near(x, cutoff), h);
+  }
+}
+
+// One WLOP update of the particles of sorted indices [begin, end) of `grid` (positions `x` by
+// id, moved to `y`; the dead and the frozen copied), returning the largest move.
+PCC_AVX2_CLONES double UpdateParticles(const pcc::BucketedPoints& grid,
+  const pcc::BucketedPoints& input, const double* inputDensity, const double* particleDensity,
+  const unsigned char* alive, const unsigned char* frozen, double h, double mu, vtkIdType begin,
+  vtkIdType end, const double* x, double* y)
+{
+  const double cutoff = pcc::WLOPCutoff(h);
+  double maximumMove = 0.0;
+  for (vtkIdType s = begin; s < end; ++s)
+  {
+    const vtkIdType i = grid.Ids[s];
+    const double* xi = x + 3 * i;
+    double* yi = y + 3 * i;
+    if (!alive[i] || frozen[i])
+    {
+      std::copy_n(xi, 3, yi);
+      continue;
+    }
+    pcc::WLOPUpdate(xi, mu > 0.0 ? s : -1, input.Near(xi, cutoff), inputDensity,
+      grid.Near(xi, cutoff), particleDensity, h, mu, yi);
+    maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(xi, yi)));
+  }
+  return maximumMove;
 }
 
 // The coordinates of the points `ids` of `points`.
@@ -238,7 +283,7 @@ int vtkWLOPFilter::RequestData(
           {
             return;
           }
-          pcc::WLOPDensities(inputGrid, h, r * numberOfPoints / ranges,
+          InputDensities(inputGrid, h, r * numberOfPoints / ranges,
             (r + 1) * numberOfPoints / ranges, inputDensity.data());
         }
       });
@@ -263,13 +308,7 @@ int vtkWLOPFilter::RequestData(
     {
       vtkSMPTools::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType s = begin; s < end; ++s)
-          {
-            const double* x = &particleGrid.Coordinates[3 * s];
-            particleDensity[s] = pcc::WLOPDensity(x, s, particleGrid.Near(x, cutoff), h);
-          }
-        });
+        { ParticleDensities(particleGrid, h, begin, end, particleDensity.data()); });
     }
 
     vtkSMPThreadLocal<double> localMaximumMove(0.0);
@@ -277,20 +316,9 @@ int vtkWLOPFilter::RequestData(
       [&](vtkIdType begin, vtkIdType end)
       {
         double& maximumMove = localMaximumMove.Local();
-        for (vtkIdType s = begin; s < end; ++s)
-        {
-          const vtkIdType i = particleGrid.Ids[s];
-          const double* x = &particles[3 * i];
-          double* y = &next[3 * i];
-          if (!alive[i] || frozen[i])
-          {
-            std::copy_n(x, 3, y);
-            continue;
-          }
-          pcc::WLOPUpdate(x, mu > 0.0 ? s : -1, inputGrid.Near(x, cutoff), v,
-            particleGrid.Near(x, cutoff), particleDensity.data(), h, mu, y);
-          maximumMove = std::max(maximumMove, std::sqrt(pcc::detail::Distance2(x, y)));
-        }
+        maximumMove = std::max(maximumMove,
+          UpdateParticles(particleGrid, inputGrid, v, particleDensity.data(), alive.data(),
+            frozen.data(), h, mu, begin, end, particles.data(), next.data()));
       });
     particles.swap(next);
     // The maximum does not depend on the order the threads' values are combined in.
