@@ -65,21 +65,6 @@ struct Proposal
   double Nearest;
 };
 
-// A proposal's place in the acceptance order: its negated Nearest, then its slot (centre
-// number x NumberOfNeighbors + triangle number, unique); Index is its place in the proposals.
-struct AcceptanceKey
-{
-  double NegatedNearest;
-  vtkIdType Slot;
-  vtkIdType Index;
-
-  bool operator<(const AcceptanceKey& other) const
-  {
-    return this->NegatedNearest < other.NegatedNearest ||
-      (this->NegatedNearest == other.NegatedNearest && this->Slot < other.Slot);
-  }
-};
-
 double Distance2(const double* a, const double* b)
 {
   const double dx = a[0] - b[0];
@@ -290,34 +275,21 @@ int vtkInterpolatoryUpsampling::RequestData(
     std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
     pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, radii[radii.size() / 2]);
     // The proposals read their neighbours' coordinates and normals in the grid's bucket order,
-    // where neighbours lie together (at their ids, scattered over every point so far, the loads
-    // were a third of the proposals' time in the final refinement), and the centres are visited
-    // in that order too, so that consecutive centres share their buckets: (sorted index, centre).
+    // where neighbours lie together: at their ids, scattered over every point so far, the loads
+    // were a third of the proposals' time in the final refinement.
     std::vector<double> sortedNormals(normals.size());
-    std::vector<std::pair<vtkIdType, vtkIdType>> visits(centres.size());
-    {
-      std::vector<vtkIdType> rank(grid.Ids.size());
-      vtkSMPTools::For(0, static_cast<vtkIdType>(grid.Ids.size()),
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType s = begin; s < end; ++s)
-          {
-            std::copy_n(&normals[3 * grid.Ids[s]], 3, &sortedNormals[3 * s]);
-            rank[grid.Ids[s]] = s;
-          }
-        });
-      for (std::size_t i = 0; i < centres.size(); ++i)
+    vtkSMPTools::For(0, static_cast<vtkIdType>(grid.Ids.size()),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        visits[i] = { rank[centres[i]], static_cast<vtkIdType>(i) };
-      }
-    }
-    SortInParallel(visits);
+        for (vtkIdType s = begin; s < end; ++s)
+        {
+          std::copy_n(&normals[3 * grid.Ids[s]], 3, &sortedNormals[3 * s]);
+        }
+      });
 
-    // Proposals of every centre, from the points of the previous rounds only, each with its
-    // slot (centre, triangle) as the tie-break of the acceptance order, so that the order does
-    // not depend on the threads nor on the visits.
+    // Proposals of every centre, from the points of the previous rounds only, in slots
+    // (centre, triangle) so that their order does not depend on the threads.
     proposals.clear();
-    std::vector<AcceptanceKey> keys;
     const vtkIdType numberOfCentres = static_cast<vtkIdType>(centres.size());
     block.resize(static_cast<std::size_t>(std::min(BlockSize, numberOfCentres) * slots));
     for (vtkIdType first = 0; first < numberOfCentres; first += BlockSize)
@@ -343,12 +315,12 @@ int vtkInterpolatoryUpsampling::RequestData(
             {
               slot[s].Nearest = -1.0;
             }
+            const vtkIdType c = centres[i];
+            const double* x = &xyz[3 * c];
+            const double* n = &normals[3 * c];
             // Sorted indices from here on.
-            const vtkIdType c = visits[i].first;
-            const double* x = &grid.Coordinates[3 * c];
-            const double* n = &sortedNormals[3 * c];
-            grid.NearestSorted(x, static_cast<std::size_t>(slots + 1),
-              searchRadii[visits[i].second], scratch.Nearest);
+            grid.NearestSorted(
+              x, static_cast<std::size_t>(slots + 1), searchRadii[i], scratch.Nearest);
             scratch.Ids.clear();
             for (const auto& q : scratch.Nearest)
             {
@@ -418,9 +390,6 @@ int vtkInterpolatoryUpsampling::RequestData(
       {
         if (block[s].Nearest >= 0.0)
         {
-          const vtkIdType centre = visits[first + static_cast<vtkIdType>(s) / slots].second;
-          keys.push_back({ -block[s].Nearest, centre * slots + static_cast<vtkIdType>(s) % slots,
-            static_cast<vtkIdType>(proposals.size()) });
           proposals.push_back(block[s]);
         }
       }
@@ -438,13 +407,18 @@ int vtkInterpolatoryUpsampling::RequestData(
     // Acceptance order: farthest from the existing points first, ties by slot. A total order,
     // so the sorted sequence is unique.
     const vtkIdType numberOfProposals = static_cast<vtkIdType>(proposals.size());
+    std::vector<std::pair<double, vtkIdType>> keys(proposals.size());
+    for (vtkIdType r = 0; r < numberOfProposals; ++r)
+    {
+      keys[r] = { -proposals[r].Nearest, r };
+    }
     SortInParallel(keys);
     std::vector<vtkIdType> order(proposals.size());
     for (vtkIdType r = 0; r < numberOfProposals; ++r)
     {
-      order[r] = keys[r].Index;
+      order[r] = keys[r].second;
     }
-    std::vector<AcceptanceKey>().swap(keys);
+    std::vector<std::pair<double, vtkIdType>>().swap(keys);
     std::vector<double> ranked(3 * proposals.size());
     for (vtkIdType r = 0; r < numberOfProposals; ++r)
     {
