@@ -48,7 +48,8 @@ constexpr double MinimumNormalCosine = 0.5;
 constexpr double MaximumSlope = 1.0;
 
 // Centres whose proposals are computed together: bounds the proposal buffer (NumberOfNeighbors
-// slots per centre) however many centres a round has.
+// slots per centre) however many centres a round has: 2.8 MB at 12 slots (16384 centres were
+// 11 MB at the peak of a consolidation, the final refinement's largest round).
 constexpr vtkIdType BlockSize = 4096;
 
 // The first neighbour search radius of a new centre: this many times its distance to the nearest
