@@ -161,20 +161,29 @@ struct BucketedPoints
     }
     for (;;)
     {
-      nearest.clear();
       const double r2 = radius * radius;
-      this->Near(x, radius)(
-        [&](std::int64_t s, const double* p)
+      // Every candidate of a run written, the count advanced by d2 <= r2: no branch on it (a
+      // fifth to a half of a walk's candidates lie outside the ball, in no pattern the branch
+      // predictor learns).
+      std::size_t found = 0;
+      this->Near(x, radius).Runs(
+        [&](std::int64_t begin, std::int64_t end, const double* p)
         {
-          const double dx = p[0] - x[0];
-          const double dy = p[1] - x[1];
-          const double dz = p[2] - x[2];
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          if (d2 <= r2)
+          if (nearest.size() < found + static_cast<std::size_t>(end - begin))
           {
-            nearest.emplace_back(d2, key(s));
+            nearest.resize(2 * (found + static_cast<std::size_t>(end - begin)));
+          }
+          for (std::int64_t s = begin; s < end; ++s, p += 3)
+          {
+            const double dx = p[0] - x[0];
+            const double dy = p[1] - x[1];
+            const double dz = p[2] - x[2];
+            const double d2 = dx * dx + dy * dy + dz * dz;
+            nearest[found] = { d2, key(s) };
+            found += d2 <= r2;
           }
         });
+      nearest.resize(found);
       // Negated: a NaN coordinate stops too.
       if (nearest.size() >= count || !(r2 < cover2))
       {
