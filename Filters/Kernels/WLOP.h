@@ -348,12 +348,16 @@ inline void WLOPDensities(
   const BucketedPoints::Axis z = grid.GetAxis(2);
   const std::int64_t row = grid.Divisions[0];
   const std::int64_t slab = row * grid.Divisions[1];
-  // The bucket of the last point before the range: a walk whose first row starts after it has
-  // no candidate before `begin` (most points of the range: their first pass is skipped).
-  const std::int64_t last = begin > 0 ? std::upper_bound(grid.Offsets.begin(), grid.Offsets.end(),
-                                          static_cast<std::uint32_t>(begin - 1)) -
-      grid.Offsets.begin() - 1
-                                      : -1;
+  // The bucket of the last point before the range (-1: none): a walk whose first row starts
+  // after it has no candidate before `begin` (most points of the range: their first pass is
+  // skipped).
+  std::int64_t last = -1;
+  if (begin > 0)
+  {
+    const auto after = std::upper_bound(
+      grid.Offsets.begin(), grid.Offsets.end(), static_cast<std::uint32_t>(begin - 1));
+    last = static_cast<std::int64_t>(after - grid.Offsets.begin()) - 1;
+  }
   const auto none = [](std::int64_t, const double*, double) {};
   for (std::int64_t s = begin; s < end; ++s)
   {
