@@ -200,7 +200,7 @@ struct BucketedPoints
 
   /**
    * The squared distance from x to the nearest point within `radius` of it, or infinity when
-   * there is none. Walks balls of growing radius, from `start` (> 0) doubling up to `radius`: a
+   * there is none. Walks balls of growing radius, from `start` doubling up to `radius`: a
    * ball that holds a point holds the nearest, so a query near the points reads a few buckets
    * (a walk of the whole radius, or vtkStaticPointLocator::FindClosestPointWithinRadius, reads
    * every point within it: thousands when it is the consolidation's reach).
@@ -208,7 +208,8 @@ struct BucketedPoints
   double NearestDistance2(const double x[3], double radius, double start) const
   {
     const double infinity = std::numeric_limits<double>::infinity();
-    for (double r = std::min(start, radius);; r = std::min(2.0 * r, radius))
+    // A start that is not positive walks the whole radius at once (doubling 0 never ends).
+    for (double r = start > 0.0 ? std::min(start, radius) : radius;; r = std::min(2.0 * r, radius))
     {
       double nearest = r * r;
       bool found = false;

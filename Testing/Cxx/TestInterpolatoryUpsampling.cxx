@@ -269,7 +269,7 @@ TEST(BucketedPoints, NearestEqualsBruteForce)
     }
     for (double radius : { 0.001, 0.03, 0.3, 100.0 })
     {
-      for (double start : { 0.0005, 0.02, 1000.0 })
+      for (double start : { 0.0, 0.0005, 0.02, 1000.0 })
       {
         const double d2 = grid.NearestDistance2(x, radius, start);
         if (nearest2 <= radius * radius)
