@@ -13,7 +13,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 
 #include "Kernels/APSS.h"
 #include "Kernels/BucketedPoints.h"
@@ -368,12 +367,12 @@ int vtkAPSSRepulsion::RequestData(
     const vtkIdType numberOfMovers = static_cast<vtkIdType>(movers.size());
     // The movers' densities first, keeping their terms; then the other particles' densities,
     // only those that a mover's terms name (a step reads the densities of its terms alone).
-    vtkSMPTools::For(0, numberOfMovers,
+    vtkPointCloudUtilities::For(0, numberOfMovers,
       [&](vtkIdType begin, vtkIdType end)
       { MoverDensities(grid, movers.data(), h, begin, end, density.data(), pairs.data()); });
     if (needed)
     {
-      vtkSMPTools::For(0, n,
+      vtkPointCloudUtilities::For(0, n,
         [&](vtkIdType begin, vtkIdType end)
         {
           for (vtkIdType s = begin; s < end; ++s)
@@ -381,7 +380,7 @@ int vtkAPSSRepulsion::RequestData(
             needed[s].store(0, std::memory_order_relaxed);
           }
         });
-      vtkSMPTools::For(0, numberOfMovers,
+      vtkPointCloudUtilities::For(0, numberOfMovers,
         [&](vtkIdType begin, vtkIdType end)
         {
           for (vtkIdType v = begin; v < end; ++v)
@@ -393,7 +392,7 @@ int vtkAPSSRepulsion::RequestData(
           }
         });
     }
-    vtkSMPTools::For(0, n,
+    vtkPointCloudUtilities::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType s = begin; s < end; ++s)
@@ -413,7 +412,7 @@ int vtkAPSSRepulsion::RequestData(
     const Moves moves{ grid, surfaceGrid, surfacePoints, settings, movers.data(),
       sortedNormals.data(), density.data(), pairs.data(), margin, regather, gathered.data(),
       anisotropic.data(), next.data(), nextNormals.data(), moved.data() };
-    vtkSMPTools::For(0, numberOfMovers,
+    vtkPointCloudUtilities::For(0, numberOfMovers,
       [&](vtkIdType begin, vtkIdType end)
       {
         MoveParticles(moves, this, vtkPointCloudUtilities::IsDesignatedThread(), begin, end,

@@ -14,7 +14,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "Kernels/BucketedPoints.h"
@@ -62,7 +61,7 @@ std::vector<double> NearestOtherDistances(const pcc::BucketedPoints& grid)
   std::vector<double> distances(static_cast<std::size_t>(n));
   vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
   const double radius = StartRadius(grid);
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       auto& nearest = localNearest.Local();
@@ -85,7 +84,7 @@ std::vector<double> NearestDistances2(vtkPointSet* queries, const pcc::BucketedP
   std::vector<double> distances2(n);
   vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
   const double radius = StartRadius(targets);
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       auto& nearest = localNearest.Local();
@@ -208,7 +207,7 @@ int vtkConsolidationSelection::RemoveFar(vtkPointSet* p, vtkPointSet* q, vtkPoly
   vtkNew<vtkPoints> points;
   points->SetDataType(OutputPointType(p, q));
   points->SetNumberOfPoints(nKept);
-  vtkSMPTools::For(0, nKept,
+  vtkPointCloudUtilities::For(0, nKept,
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
@@ -282,7 +281,7 @@ int vtkConsolidationSelection::MergeNew(vtkPointSet* p, vtkPointSet* q, vtkPolyD
   vtkNew<vtkPoints> points;
   points->SetDataType(OutputPointType(p, q));
   points->SetNumberOfPoints(nOut);
-  vtkSMPTools::For(0, nOut,
+  vtkPointCloudUtilities::For(0, nOut,
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];

@@ -23,6 +23,7 @@
 #include "Kernels/OneRing.h"
 #include "Kernels/PNTriangle.h"
 #include "Kernels/Statistics.h"
+#include "Kernels/TargetClones.h"
 
 #include <algorithm>
 #include <cmath>
@@ -79,6 +80,120 @@ Eigen::Vector3d Vector(const double* x)
   return Eigen::Vector3d(x[0], x[1], x[2]);
 }
 
+// What the proposals of one round read (see RequestData): every point so far in `Grid`'s bucket
+// order with its normals in that order, the points by id, and the round's centres.
+struct ProposalRound
+{
+  const pcc::BucketedPoints& Grid;
+  const double* SortedNormals;
+  const double* Xyz;
+  const double* Normals;
+  const vtkIdType* Centres;
+  const double* SearchRadii;
+  const pcc::OneRingOptions& Ring;
+  int Slots;
+  double Target;
+  double MinimumSpacing2;
+};
+
+// Per thread: the proposals' working lists.
+struct ProposalScratch
+{
+  pcc::OneRingWorkspace<vtkIdType> Ring;
+  std::vector<std::pair<vtkIdType, vtkIdType>> Triangles;
+  std::vector<std::pair<double, std::int64_t>> Nearest;
+  std::vector<vtkIdType> Ids;
+};
+
+// The proposals of centres [begin, end) into their slots of `block` (Slots per centre; the
+// block's first centre is `first`); a slot without a proposal gets Nearest = -1. Stops early
+// when `algorithm` is aborted (the designated thread checks). For the AVX2 clones
+// (Kernels/TargetClones.h), as the WLOP and repulsion loops.
+PCC_AVX2_CLONES void ProposeBlock(const ProposalRound& r, vtkIdType first, vtkIdType begin,
+  vtkIdType end, ProposalScratch& scratch, Proposal* block, vtkAlgorithm* algorithm,
+  bool designated)
+{
+  for (vtkIdType i = begin; i < end; ++i)
+  {
+    if (designated)
+    {
+      algorithm->CheckAbort();
+    }
+    if (algorithm->GetAbortOutput())
+    {
+      return;
+    }
+    Proposal* slot = block + (i - first) * r.Slots;
+    for (int s = 0; s < r.Slots; ++s)
+    {
+      slot[s].Nearest = -1.0;
+    }
+    const vtkIdType c = r.Centres[i];
+    const double* x = r.Xyz + 3 * c;
+    const double* n = r.Normals + 3 * c;
+    // Sorted indices from here on.
+    r.Grid.NearestSorted(
+      x, static_cast<std::size_t>(r.Slots + 1), r.SearchRadii[i], scratch.Nearest);
+    scratch.Ids.clear();
+    for (const auto& q : scratch.Nearest)
+    {
+      scratch.Ids.push_back(q.second);
+    }
+    // Every point not in the list is at least `reach` from the centre.
+    const double reach = static_cast<int>(scratch.Nearest.size()) > r.Slots
+      ? std::sqrt(scratch.Nearest.back().first)
+      : std::numeric_limits<double>::infinity();
+    scratch.Triangles.clear();
+    pcc::OneRing(x, n, r.Grid.Coordinates.data(), r.SortedNormals, scratch.Ids.data(),
+      scratch.Ids.size(), r.Ring, scratch.Ring, scratch.Triangles);
+    // At most one triangle per ring neighbour, and the centre is not in its own ring.
+    const std::size_t count = std::min(scratch.Triangles.size(), static_cast<std::size_t>(r.Slots));
+    for (std::size_t t = 0; t < count; ++t)
+    {
+      const double* a = &r.Grid.Coordinates[3 * scratch.Triangles[t].first];
+      const double* b = &r.Grid.Coordinates[3 * scratch.Triangles[t].second];
+      if (r.Target > 0.0 &&
+        std::sqrt(Distance2(x, a)) + std::sqrt(Distance2(a, b)) + std::sqrt(Distance2(b, x)) <=
+          3.0 * r.Target)
+      {
+        continue;
+      }
+      const pcc::PNTriangle patch(Vector(x), Vector(a), Vector(b), Vector(n),
+        Vector(&r.SortedNormals[3 * scratch.Triangles[t].first]),
+        Vector(&r.SortedNormals[3 * scratch.Triangles[t].second]));
+      Eigen::Vector3d normal;
+      if (!patch.Normal(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, normal))
+      {
+        continue;
+      }
+      const Eigen::Vector3d centre = patch.Centre();
+      Proposal& p = slot[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        p.X[k] = centre[k];
+        p.N[k] = normal[k];
+      }
+      // The nearest existing point: from the centre's list when no point outside it can
+      // be nearer (outside points are at least reach - |p - c| away), else a search.
+      double d2 = std::numeric_limits<double>::infinity();
+      for (vtkIdType q : scratch.Ids)
+      {
+        d2 = std::min(d2, Distance2(p.X, &r.Grid.Coordinates[3 * q]));
+      }
+      if (std::sqrt(d2) > reach - std::sqrt(Distance2(p.X, x)))
+      {
+        // Any nearer point lies in the ball of the distance found so far.
+        r.Grid.Near(p.X, std::sqrt(d2))(
+          [&](std::int64_t, const double* q) { d2 = std::min(d2, Distance2(p.X, q)); });
+      }
+      if (d2 >= r.MinimumSpacing2)
+      {
+        p.Nearest = std::sqrt(d2);
+      }
+    }
+  }
+}
+
 // std::sort of `v`, its chunks sorted in parallel and then merged pairwise: with the STDThread
 // backend vtkSMPTools::Sort is std::sort on one thread, and the two sorts of a round ran on one
 // thread while the other waited. The elements here are unique, so the result is std::sort's, for
@@ -93,7 +208,7 @@ void SortInParallel(std::vector<T>& v)
         std::min(8, std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
   const auto bound = [&](std::size_t c)
   { return v.begin() + static_cast<std::ptrdiff_t>(c * n / chunks); };
-  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), 1,
+  vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(chunks), 1,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType c = begin; c < end; ++c)
@@ -103,7 +218,8 @@ void SortInParallel(std::vector<T>& v)
     });
   for (std::size_t width = 1; width < chunks; width *= 2)
   {
-    vtkSMPTools::For(0, static_cast<vtkIdType>((chunks + 2 * width - 1) / (2 * width)), 1,
+    vtkPointCloudUtilities::For(0, static_cast<vtkIdType>((chunks + 2 * width - 1) / (2 * width)),
+      1,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType pair = begin; pair < end; ++pair)
@@ -223,6 +339,23 @@ int vtkInterpolatoryUpsampling::RequestData(
   this->ComputedMinimumSpacing = minimumSpacing;
   const double minimumSpacing2 = minimumSpacing * minimumSpacing;
 
+  // Room for every point the refinement can make, reserved once: no two points end closer than
+  // the minimum spacing, so a surface of area A holds at most A / (sqrt(3) / 2 s^2) of them
+  // (discs of diameter s packed hexagonally), and the particles cover about (h / 2)^2 each; with
+  // a margin of 1.5. Pages of the reservation are only resident once written; growing by the
+  // exact size of each round instead copied the points at every round, and held the old and
+  // the new copy at the last (7 MB more at the peak and 3 % of the final refinement of a
+  // 200k-point consolidation). Below the estimate a round still reserves what it needs.
+  {
+    const double packing = 0.5 * std::sqrt(3.0) * minimumSpacing2;
+    const double estimate = 1.5 * static_cast<double>(numberOfParticles) * 0.25 * h * h / packing;
+    const double capacity = std::min(estimate,
+      static_cast<double>(numberOfParticles) +
+        static_cast<double>(this->MaximumNumberOfInsertedPoints));
+    xyz.reserve(3 * static_cast<std::size_t>(capacity));
+    normals.reserve(3 * static_cast<std::size_t>(capacity));
+  }
+
   pcc::OneRingOptions ringOptions;
   ringOptions.MaximumDistance = h;
   ringOptions.DuplicateDistance = DuplicateFraction * minimumSpacing;
@@ -253,14 +386,7 @@ int vtkInterpolatoryUpsampling::RequestData(
   // --- Rounds.
   const int slots = this->NumberOfNeighbors;
   const double target = this->TargetSpacing;
-  struct Scratch
-  {
-    pcc::OneRingWorkspace<vtkIdType> Ring;
-    std::vector<std::pair<vtkIdType, vtkIdType>> Triangles;
-    std::vector<std::pair<double, std::int64_t>> Nearest;
-    std::vector<vtkIdType> Ids;
-  };
-  vtkSMPThreadLocal<Scratch> localScratch;
+  vtkSMPThreadLocal<ProposalScratch> localScratch;
   vtkSMPThreadLocal<std::vector<std::pair<vtkIdType, vtkIdType>>> localConflicts;
   std::vector<Proposal> block;
   std::vector<Proposal> proposals;
@@ -279,7 +405,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     // where neighbours lie together: at their ids, scattered over every point so far, the loads
     // were a third of the proposals' time in the final refinement.
     std::vector<double> sortedNormals(normals.size());
-    vtkSMPTools::For(0, static_cast<vtkIdType>(grid.Ids.size()),
+    vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(grid.Ids.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType s = begin; s < end; ++s)
@@ -292,96 +418,17 @@ int vtkInterpolatoryUpsampling::RequestData(
     // (centre, triangle) so that their order does not depend on the threads.
     proposals.clear();
     const vtkIdType numberOfCentres = static_cast<vtkIdType>(centres.size());
+    const ProposalRound proposing{ grid, sortedNormals.data(), xyz.data(), normals.data(),
+      centres.data(), searchRadii.data(), ringOptions, slots, target, minimumSpacing2 };
     block.resize(static_cast<std::size_t>(std::min(BlockSize, numberOfCentres) * slots));
     for (vtkIdType first = 0; first < numberOfCentres; first += BlockSize)
     {
       const vtkIdType last = std::min(first + BlockSize, numberOfCentres);
-      vtkSMPTools::For(first, last,
+      vtkPointCloudUtilities::For(first, last,
         [&](vtkIdType begin, vtkIdType end)
         {
-          Scratch& scratch = localScratch.Local();
-          const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
-          for (vtkIdType i = begin; i < end; ++i)
-          {
-            if (designated)
-            {
-              this->CheckAbort();
-            }
-            if (this->GetAbortOutput())
-            {
-              return;
-            }
-            Proposal* slot = &block[static_cast<std::size_t>((i - first) * slots)];
-            for (int s = 0; s < slots; ++s)
-            {
-              slot[s].Nearest = -1.0;
-            }
-            const vtkIdType c = centres[i];
-            const double* x = &xyz[3 * c];
-            const double* n = &normals[3 * c];
-            // Sorted indices from here on.
-            grid.NearestSorted(
-              x, static_cast<std::size_t>(slots + 1), searchRadii[i], scratch.Nearest);
-            scratch.Ids.clear();
-            for (const auto& q : scratch.Nearest)
-            {
-              scratch.Ids.push_back(q.second);
-            }
-            // Every point not in the list is at least `reach` from the centre.
-            const double reach = static_cast<int>(scratch.Nearest.size()) > slots
-              ? std::sqrt(scratch.Nearest.back().first)
-              : std::numeric_limits<double>::infinity();
-            scratch.Triangles.clear();
-            pcc::OneRing(x, n, grid.Coordinates.data(), sortedNormals.data(), scratch.Ids.data(),
-              scratch.Ids.size(), ringOptions, scratch.Ring, scratch.Triangles);
-            // At most one triangle per ring neighbour, and the centre is not in its own ring.
-            const std::size_t count =
-              std::min(scratch.Triangles.size(), static_cast<std::size_t>(slots));
-            for (std::size_t t = 0; t < count; ++t)
-            {
-              const double* a = &grid.Coordinates[3 * scratch.Triangles[t].first];
-              const double* b = &grid.Coordinates[3 * scratch.Triangles[t].second];
-              if (target > 0.0 &&
-                std::sqrt(Distance2(x, a)) + std::sqrt(Distance2(a, b)) +
-                    std::sqrt(Distance2(b, x)) <=
-                  3.0 * target)
-              {
-                continue;
-              }
-              const pcc::PNTriangle patch(Vector(x), Vector(a), Vector(b), Vector(n),
-                Vector(&sortedNormals[3 * scratch.Triangles[t].first]),
-                Vector(&sortedNormals[3 * scratch.Triangles[t].second]));
-              Eigen::Vector3d normal;
-              if (!patch.Normal(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, normal))
-              {
-                continue;
-              }
-              const Eigen::Vector3d centre = patch.Centre();
-              Proposal& p = slot[t];
-              for (int k = 0; k < 3; ++k)
-              {
-                p.X[k] = centre[k];
-                p.N[k] = normal[k];
-              }
-              // The nearest existing point: from the centre's list when no point outside it can
-              // be nearer (outside points are at least reach - |p - c| away), else a search.
-              double d2 = std::numeric_limits<double>::infinity();
-              for (vtkIdType q : scratch.Ids)
-              {
-                d2 = std::min(d2, Distance2(p.X, &grid.Coordinates[3 * q]));
-              }
-              if (std::sqrt(d2) > reach - std::sqrt(Distance2(p.X, x)))
-              {
-                // Any nearer point lies in the ball of the distance found so far.
-                grid.Near(p.X, std::sqrt(d2))(
-                  [&](std::int64_t, const double* q) { d2 = std::min(d2, Distance2(p.X, q)); });
-              }
-              if (d2 >= minimumSpacing2)
-              {
-                p.Nearest = std::sqrt(d2);
-              }
-            }
-          }
+          ProposeBlock(proposing, first, begin, end, localScratch.Local(), block.data(), this,
+            vtkPointCloudUtilities::IsDesignatedThread());
         });
       if (this->CheckAbort())
       {
@@ -408,23 +455,30 @@ int vtkInterpolatoryUpsampling::RequestData(
     // Acceptance order: farthest from the existing points first, ties by slot. A total order,
     // so the sorted sequence is unique.
     const vtkIdType numberOfProposals = static_cast<vtkIdType>(proposals.size());
+    // The loops over the proposals here and below are threaded: on one thread they were 5 % of
+    // the final refinement at 2 threads.
     std::vector<std::pair<double, vtkIdType>> keys(proposals.size());
-    for (vtkIdType r = 0; r < numberOfProposals; ++r)
-    {
-      keys[r] = { -proposals[r].Nearest, r };
-    }
+    vtkPointCloudUtilities::For(0, numberOfProposals,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType r = begin; r < end; ++r)
+        {
+          keys[r] = { -proposals[r].Nearest, r };
+        }
+      });
     SortInParallel(keys);
     std::vector<vtkIdType> order(proposals.size());
-    for (vtkIdType r = 0; r < numberOfProposals; ++r)
-    {
-      order[r] = keys[r].second;
-    }
-    std::vector<std::pair<double, vtkIdType>>().swap(keys);
     std::vector<double> ranked(3 * proposals.size());
-    for (vtkIdType r = 0; r < numberOfProposals; ++r)
-    {
-      std::copy_n(proposals[order[r]].X, 3, &ranked[3 * r]);
-    }
+    vtkPointCloudUtilities::For(0, numberOfProposals,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType r = begin; r < end; ++r)
+        {
+          order[r] = keys[r].second;
+          std::copy_n(proposals[order[r]].X, 3, &ranked[3 * r]);
+        }
+      });
+    std::vector<std::pair<double, vtkIdType>>().swap(keys);
 
     // Conflicts: pairs (r, e) of proposals closer than the minimum spacing with e ranked before
     // r. Found in parallel, then sorted, so their order is unique too. Buckets of twice the
@@ -434,7 +488,7 @@ int vtkInterpolatoryUpsampling::RequestData(
     const pcc::BucketedPoints rankedGrid =
       vtkPointCloudUtilities::BucketPoints(ranked, 2.0 * minimumSpacing);
     std::vector<double>().swap(ranked);
-    vtkSMPTools::For(0, numberOfProposals,
+    vtkPointCloudUtilities::For(0, numberOfProposals,
       [&](vtkIdType begin, vtkIdType end)
       {
         auto& conflicts = localConflicts.Local();
@@ -465,8 +519,8 @@ int vtkInterpolatoryUpsampling::RequestData(
     // closer than the minimum spacing was kept.
     const vtkIdType room = this->MaximumNumberOfInsertedPoints - this->NumberOfInsertedPoints;
     std::vector<unsigned char> accepted(proposals.size(), 0);
-    std::vector<vtkIdType> next;
-    std::vector<double> nextRadii;
+    // The ranks of the accepted proposals, in rank order: the order of the new points.
+    std::vector<vtkIdType> kept;
     std::size_t conflict = 0;
     for (vtkIdType r = 0; r < numberOfProposals; ++r)
     {
@@ -479,33 +533,39 @@ int vtkInterpolatoryUpsampling::RequestData(
       {
         continue;
       }
-      if (static_cast<vtkIdType>(next.size()) == room)
+      if (static_cast<vtkIdType>(kept.size()) == room)
       {
         capped = true;
         break;
       }
       accepted[r] = 1;
-      next.push_back(static_cast<vtkIdType>(xyz.size() / 3 + next.size()));
+      kept.push_back(r);
     }
-    if (next.empty())
+    if (kept.empty())
     {
       break;
     }
-    // Appended at the exact new size: growing by doubling would hold up to three copies of the
-    // coordinates at a reallocation in the last round, the peak of the whole consolidation.
-    xyz.reserve(xyz.size() + 3 * next.size());
-    normals.reserve(normals.size() + 3 * next.size());
-    nextRadii.reserve(next.size());
-    for (vtkIdType r = 0; r < numberOfProposals; ++r)
-    {
-      if (accepted[r])
+    // Beyond the reservation, grown to the exact new size: growing by doubling would hold up to
+    // three copies of the coordinates at a reallocation in the last round.
+    const std::size_t start = xyz.size() / 3;
+    const vtkIdType added = static_cast<vtkIdType>(kept.size());
+    xyz.resize(3 * (start + kept.size()));
+    normals.resize(xyz.size());
+    std::vector<vtkIdType> next(kept.size());
+    std::vector<double> nextRadii(kept.size());
+    vtkPointCloudUtilities::For(0, added,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const Proposal& p = proposals[order[r]];
-        nextRadii.push_back(SearchRadiusFactor * p.Nearest);
-        xyz.insert(xyz.end(), p.X, p.X + 3);
-        normals.insert(normals.end(), p.N, p.N + 3);
-      }
-    }
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          const Proposal& p = proposals[order[kept[k]]];
+          const std::size_t id = start + static_cast<std::size_t>(k);
+          next[k] = static_cast<vtkIdType>(id);
+          nextRadii[k] = SearchRadiusFactor * p.Nearest;
+          std::copy_n(p.X, 3, &xyz[3 * id]);
+          std::copy_n(p.N, 3, &normals[3 * id]);
+        }
+      });
     this->NumberOfInsertedPoints += static_cast<vtkIdType>(next.size());
     this->NumberOfRoundsRun = round + 1;
     centres.swap(next);
@@ -529,15 +589,6 @@ int vtkInterpolatoryUpsampling::RequestData(
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(count);
-  std::copy(xyz.begin() + 3 * first, xyz.end(), coordinates->GetPointer(0));
-  // Released as soon as copied: the output is the peak of the memory use.
-  std::vector<double>().swap(xyz);
-  std::vector<Proposal>().swap(block);
-  std::vector<Proposal>().swap(proposals);
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  output->SetPoints(points);
-
   vtkNew<vtkFloatArray> normalsOut;
   normalsOut->SetName("Normals");
   normalsOut->SetNumberOfComponents(3);
@@ -548,17 +599,36 @@ int vtkInterpolatoryUpsampling::RequestData(
   vtkNew<vtkIntArray> iteration;
   iteration->SetName("Iteration");
   iteration->SetNumberOfValues(count);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    const vtkIdType id = first + i;
-    for (int k = 0; k < 3; ++k)
+  // Threaded: on one thread the copies (and the first writes to the new pages) of the final
+  // refinement's half a million points were 3 % of a consolidation at 2 threads.
+  double* xyzOut = coordinates->GetPointer(0);
+  float* normalOut = normalsOut->GetPointer(0);
+  unsigned char* insertedOut = inserted->GetPointer(0);
+  int* iterationOut = iteration->GetPointer(0);
+  vtkPointCloudUtilities::For(0, count,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      normalsOut->SetTypedComponent(i, k, static_cast<float>(normals[3 * id + k]));
-    }
-    const bool isNew = id >= numberOfParticles;
-    inserted->SetValue(i, isNew ? 1 : 0);
-    iteration->SetValue(i, isNew ? this->Iteration : -1);
-  }
+      std::copy(
+        xyz.begin() + 3 * (first + begin), xyz.begin() + 3 * (first + end), xyzOut + 3 * begin);
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const vtkIdType id = first + i;
+        for (int k = 0; k < 3; ++k)
+        {
+          normalOut[3 * i + k] = static_cast<float>(normals[3 * id + k]);
+        }
+        const bool isNew = id >= numberOfParticles;
+        insertedOut[i] = isNew ? 1 : 0;
+        iterationOut[i] = isNew ? this->Iteration : -1;
+      }
+    });
+  // Released as soon as copied: the output is the peak of the memory use.
+  std::vector<double>().swap(xyz);
+  std::vector<Proposal>().swap(block);
+  std::vector<Proposal>().swap(proposals);
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  output->SetPoints(points);
   std::vector<double>().swap(normals);
   output->GetPointData()->SetNormals(normalsOut);
   output->GetPointData()->AddArray(inserted);

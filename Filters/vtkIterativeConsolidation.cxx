@@ -21,7 +21,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
@@ -160,7 +159,7 @@ vtkSmartPointer<vtkPolyData> NextParticles(
     const vtkSmartPointer<vtkStaticPointLocator> particleLocator =
       vtkPointCloudUtilities::NewLocator(particles);
     const double tolerance = 1e-6 * h;
-    vtkSMPTools::For(0, count,
+    vtkPointCloudUtilities::For(0, count,
       [&](vtkIdType begin, vtkIdType end)
       {
         double d2 = 0.0;
@@ -182,7 +181,7 @@ vtkSmartPointer<vtkPolyData> NextParticles(
     auto set = vtkPointCloudUtilities::WrapCoordinates(merged);
     const vtkSmartPointer<vtkStaticPointLocator> mergedLocator =
       vtkPointCloudUtilities::NewLocator(set);
-    vtkSMPTools::For(0, old,
+    vtkPointCloudUtilities::For(0, old,
       [&](vtkIdType begin, vtkIdType end)
       {
         double x[3];
@@ -197,9 +196,8 @@ vtkSmartPointer<vtkPolyData> NextParticles(
         }
       });
   }
-  vtkNew<vtkPoints> xyz;
-  xyz->SetDataTypeToDouble();
-  xyz->DeepCopy(particles->GetPoints());
+  const vtkSmartPointer<vtkPoints> xyz =
+    vtkPointCloudUtilities::CopyAsDouble(particles->GetPoints());
   for (vtkIdType i = 0; i < count; ++i)
   {
     if (same[i] < 0)
@@ -255,7 +253,7 @@ struct ScannedPoints
 std::vector<unsigned char> WithinReach(vtkPolyData* set, const ScannedPoints& scanned, double reach)
 {
   std::vector<unsigned char> inside(static_cast<std::size_t>(set->GetNumberOfPoints()), 0);
-  vtkSMPTools::For(0, set->GetNumberOfPoints(),
+  vtkPointCloudUtilities::For(0, set->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
@@ -350,9 +348,7 @@ void HoldWithinReach(
   vtkPolyData* moved, vtkPolyData* before, const ScannedPoints& scanned, double reach)
 {
   const std::vector<unsigned char> inside = WithinReach(moved, scanned, reach);
-  vtkNew<vtkPoints> xyz;
-  xyz->SetDataTypeToDouble();
-  xyz->DeepCopy(moved->GetPoints());
+  const vtkSmartPointer<vtkPoints> xyz = vtkPointCloudUtilities::CopyAsDouble(moved->GetPoints());
   for (vtkIdType i = 0; i < moved->GetNumberOfPoints(); ++i)
   {
     if (!inside[i])
@@ -381,7 +377,7 @@ void AddScanConfidence(vtkPolyData* particles, const ScannedPoints& scanned, dou
   confidence->SetNumberOfValues(particles->GetNumberOfPoints());
   const double farthest = 2.0 * h;
   const double scale2 = ConfidenceScale * ConfidenceScale * h * h;
-  vtkSMPTools::For(0, particles->GetNumberOfPoints(),
+  vtkPointCloudUtilities::For(0, particles->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
@@ -478,7 +474,7 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurf
   std::vector<double> moved(3 * static_cast<std::size_t>(m));
   std::vector<double> movedNormals(3 * static_cast<std::size_t>(m));
   std::vector<unsigned char> changed(static_cast<std::size_t>(m), 0);
-  vtkSMPTools::For(0, m,
+  vtkPointCloudUtilities::For(0, m,
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
@@ -511,9 +507,8 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurf
   {
     return 0;
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->DeepCopy(target->GetPoints());
+  const vtkSmartPointer<vtkPoints> points =
+    vtkPointCloudUtilities::CopyAsDouble(target->GetPoints());
   vtkSmartPointer<vtkDataArray> normals;
   if (targetNormals)
   {
@@ -554,7 +549,7 @@ double MeanSpacing(vtkPolyData* set)
   const vtkSmartPointer<vtkStaticPointLocator> locator = vtkPointCloudUtilities::NewLocator(set);
   std::vector<double> distances(static_cast<std::size_t>(set->GetNumberOfPoints()));
   vtkSMPThreadLocalObject<vtkIdList> scratch;
-  vtkSMPTools::For(0, set->GetNumberOfPoints(),
+  vtkPointCloudUtilities::For(0, set->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkPointCloudUtilities::ComputeNearestOtherDistances(
@@ -624,9 +619,7 @@ int vtkIterativeConsolidation::RequestData(
   }
   auto points = vtkSmartPointer<vtkPolyData>::New();
   {
-    vtkNew<vtkPoints> xyz;
-    xyz->SetDataTypeToDouble();
-    xyz->DeepCopy(input->GetPoints());
+    const vtkSmartPointer<vtkPoints> xyz = vtkPointCloudUtilities::CopyAsDouble(input->GetPoints());
     points->SetPoints(xyz);
     points->GetPointData()->PassData(input->GetPointData());
     points->GetPointData()->AddArray(Flags("Inserted", n, 0));

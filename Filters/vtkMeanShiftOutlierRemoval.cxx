@@ -8,7 +8,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 
 #include "Kernels/BucketedPoints.h"
 #include "Kernels/MeanShift.h"
@@ -51,8 +50,6 @@ struct FindNeighbors
   {
   }
 
-  void Initialize() {}
-
   void operator()(vtkIdType begin, vtkIdType end)
   {
     std::vector<std::pair<double, std::int64_t>>& nearest = this->Nearest.Local();
@@ -80,8 +77,6 @@ struct FindNeighbors
       }
     }
   }
-
-  void Reduce() {}
 };
 
 } // namespace
@@ -144,7 +139,7 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
     neighbors.Offsets[i] = static_cast<std::int64_t>(i) * k;
   }
   FindNeighbors find(points, grid, searchRadius, k, neighbors.Ids, this);
-  vtkSMPTools::For(0, n, find);
+  vtkPointCloudUtilities::For(0, n, find);
   if (this->CheckAbort())
   {
     return 0; // some neighbour rows were never written
@@ -152,7 +147,7 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
   this->UpdateProgress(0.5);
 
   std::vector<double> original(static_cast<std::size_t>(n) * 3);
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -164,7 +159,7 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
   std::vector<double> next(current.size());
   for (int step = 0; step < this->NumberOfShifts; ++step)
   {
-    vtkSMPTools::For(0, n,
+    vtkPointCloudUtilities::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       { pcc::MeanShiftStep(current.data(), neighbors, next.data(), begin, end); });
     current.swap(next);
@@ -178,7 +173,7 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
   std::vector<double> shift(n);
   std::vector<double> neighborDistance(n);
   std::vector<double> height(n);
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       pcc::MeanShiftRelativeShifts(original.data(), current.data(), neighbors, begin, end,
@@ -188,7 +183,7 @@ int vtkMeanShiftOutlierRemoval::FilterPoints(vtkPointSet* input)
   std::vector<unsigned char> isOutlier(n);
   std::vector<double> spacing(n);
   std::vector<double> heightScale(n);
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       pcc::MeanShiftClassify(shift.data(), neighborDistance.data(), height.data(),

@@ -14,7 +14,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
-#include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
 
 #include "Kernels/BucketedPoints.h"
@@ -91,8 +90,6 @@ struct EstimateNormals
   vtkSMPThreadLocal<std::vector<vtkIdType>> Near;
   vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> Candidates;
   vtkSMPThreadLocal<pcc::SheetScratch> Scratch;
-
-  void Initialize() {}
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
@@ -175,8 +172,6 @@ struct EstimateNormals
       }
     }
   }
-
-  void Reduce() {}
 };
 
 } // namespace
@@ -295,7 +290,7 @@ int vtkOrientedNormalEstimation::RequestData(
 
   std::vector<double> points(3 * static_cast<std::size_t>(n));
   vtkPoints* inputPoints = input->GetPoints();
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -334,7 +329,8 @@ int vtkOrientedNormalEstimation::RequestData(
   // In blocks, for the progress; each point is computed on its own, so the blocks change nothing.
   for (int block = 0; block < ProgressBlocks; ++block)
   {
-    vtkSMPTools::For(n * block / ProgressBlocks, n * (block + 1) / ProgressBlocks, estimate);
+    vtkPointCloudUtilities::For(
+      n * block / ProgressBlocks, n * (block + 1) / ProgressBlocks, estimate);
     if (this->CheckAbort())
     {
       return 1;
@@ -376,7 +372,7 @@ int vtkOrientedNormalEstimation::RequestData(
   }
   else if (this->OrientationMode == VIEWPOINT)
   {
-    vtkSMPTools::For(0, n,
+    vtkPointCloudUtilities::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType i = begin; i < end; ++i)
@@ -404,7 +400,7 @@ int vtkOrientedNormalEstimation::RequestData(
   // copies of one point, or a collinear cluster apart from the rest) takes the nearest valid point
   // of the whole set, so every point gets a unit normal.
   std::vector<vtkIdType> source(static_cast<std::size_t>(n), -1);
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -450,7 +446,7 @@ int vtkOrientedNormalEstimation::RequestData(
     vtkNew<vtkStaticPointLocator> validLocator;
     validLocator->SetDataSet(validSet);
     validLocator->BuildLocator();
-    vtkSMPTools::For(0, static_cast<vtkIdType>(orphans.size()),
+    vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(orphans.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType o = begin; o < end; ++o)
@@ -469,7 +465,7 @@ int vtkOrientedNormalEstimation::RequestData(
   confidenceArray->SetNumberOfValues(n);
   std::copy(confidence.begin(), confidence.end(), confidenceArray->GetPointer(0));
   const double sign = this->FlipNormals ? -1.0 : 1.0;
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       float* out = normalArray->GetPointer(0);

@@ -19,7 +19,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
@@ -67,9 +66,9 @@ double Distance(const double a[3], const double b[3])
 }
 
 /**
- * Run body(begin, end) over [0, n) with vtkSMPTools, in a few sequential blocks: between blocks
- * the calling thread reports progress from `from` to `to` and checks for an abort, so no SMP
- * thread touches the algorithm. Returns false when the filter was aborted.
+ * Run body(begin, end) over [0, n) with vtkPointCloudUtilities::For, in a few sequential blocks:
+ * between blocks the calling thread reports progress from `from` to `to` and checks for an abort,
+ * so no SMP thread touches the algorithm. Returns false when the filter was aborted.
  */
 template<typename Body>
 bool ForWithProgress(vtkAlgorithm* self, vtkIdType n, double from, double to, Body& body)
@@ -83,7 +82,7 @@ bool ForWithProgress(vtkAlgorithm* self, vtkIdType n, double from, double to, Bo
       return false;
     }
     const vtkIdType end = std::min(n, begin + blockSize);
-    vtkSMPTools::For(begin, end, body);
+    vtkPointCloudUtilities::For(begin, end, body);
     self->UpdateProgress(from + (to - from) * static_cast<double>(end) / static_cast<double>(n));
   }
   return true;

@@ -23,17 +23,206 @@
 #include "Kernels/Statistics.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <mutex>
 #include <numeric>
 #include <sstream>
+#include <thread>
 #include <utility>
+
+#include <unistd.h> // getpid
 
 vtkStandardNewMacro(vtkPointCloudUtilities);
 
 namespace
 {
+// True on a thread while it runs chunks of a LoopPool loop (a loop started there runs inline),
+// and on the pool's own threads (never the designated thread of a loop).
+thread_local bool InsideLoop = false;
+thread_local bool IsPoolWorker = false;
+
+// The kept threads of vtkPointCloudUtilities::For. One loop at a time: the calling thread
+// publishes it (a new generation, with the number of workers it asks for), takes chunks itself,
+// and waits until every worker it asked for has finished its chunks; workers beyond that number
+// sit the loop out. Between loops a worker spins a little before it sleeps, and so does the
+// caller before it sleeps on the workers: a consolidation's loops follow each other within tens
+// of microseconds, about what a sleeping thread takes to wake on this project's VM.
+class LoopPool
+{
+public:
+  // The pool of this process: a child made by fork() has none of its parent's threads, so it
+  // starts its own. Never destroyed: at exit the workers may still wait for a loop.
+  static LoopPool& Get()
+  {
+    static LoopPool* pool = nullptr;
+    static pid_t owner = 0;
+    static std::mutex creating;
+    std::lock_guard<std::mutex> lock(creating);
+    if (!pool || owner != getpid())
+    {
+      pool = new LoopPool;
+      owner = getpid();
+    }
+    return *pool;
+  }
+
+  // False when another thread's loop holds the pool: that caller runs its loop elsewhere.
+  bool Run(vtkIdType first, vtkIdType last, vtkIdType grain, vtkIdType divisor, int threads,
+    void (*body)(void*, vtkIdType, vtkIdType), void* functor)
+  {
+    std::unique_lock<std::mutex> running(this->Running, std::try_to_lock);
+    if (!running.owns_lock())
+    {
+      return false;
+    }
+    const std::uint64_t helpers =
+      std::min<std::uint64_t>(static_cast<std::uint64_t>(threads - 1), WantedMask);
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      const std::uint64_t generation = this->State.load(std::memory_order_relaxed) >> WantedBits;
+      while (this->Workers.size() < helpers)
+      {
+        const std::uint64_t index = this->Workers.size();
+        this->Workers.emplace_back([this, index, generation] { this->Work(index, generation); });
+        this->Workers.back().detach();
+      }
+      this->Body = body;
+      this->Functor = functor;
+      this->Last = last;
+      this->Grain = grain;
+      this->Divisor = divisor;
+      this->Next.store(first, std::memory_order_relaxed);
+      this->Busy.store(static_cast<int>(helpers), std::memory_order_relaxed);
+      this->State.store(((generation + 1) << WantedBits) | helpers, std::memory_order_release);
+    }
+    this->Wake.notify_all();
+    // An exception from the caller's chunks (std::bad_alloc) leaves once the workers are done
+    // with the functor; the chunks not handed out yet are dropped. (One in a worker ends the
+    // program, as in vtkSMPTools' STDThread backend.)
+    std::exception_ptr error;
+    InsideLoop = true;
+    try
+    {
+      this->TakeChunks();
+    }
+    catch (...)
+    {
+      error = std::current_exception();
+      this->Next.store(last, std::memory_order_relaxed);
+    }
+    InsideLoop = false;
+    if (!Spin([this] { return this->Busy.load(std::memory_order_acquire) == 0; }))
+    {
+      std::unique_lock<std::mutex> lock(this->Mutex);
+      this->Done.wait(lock, [this] { return this->Busy.load(std::memory_order_acquire) == 0; });
+    }
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+    return true;
+  }
+
+private:
+  static constexpr int WantedBits = 16;
+  static constexpr std::uint64_t WantedMask = (std::uint64_t(1) << WantedBits) - 1;
+
+  // Polls `ready` for up to about 50 us; true once it holds.
+  template<typename Ready>
+  static bool Spin(Ready&& ready)
+  {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
+    do
+    {
+      for (int k = 0; k < 64; ++k)
+      {
+        if (ready())
+        {
+          return true;
+        }
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+      }
+    } while (std::chrono::steady_clock::now() < until);
+    return false;
+  }
+
+  // Chunks of Grain indices; or, with a Divisor, guided: a 1 / Divisor share of what is left,
+  // at least Grain (large chunks first, small ones to even out the threads' ends).
+  void TakeChunks()
+  {
+    vtkIdType from = this->Next.load(std::memory_order_relaxed);
+    while (from < this->Last)
+    {
+      const vtkIdType size = this->Divisor > 0
+        ? std::max(this->Grain, (this->Last - from) / this->Divisor)
+        : this->Grain;
+      if (this->Next.compare_exchange_weak(from, from + size, std::memory_order_relaxed))
+      {
+        this->Body(this->Functor, from, std::min(from + size, this->Last));
+        from = this->Next.load(std::memory_order_relaxed);
+      }
+    }
+  }
+
+  void Work(std::uint64_t index, std::uint64_t seen)
+  {
+    InsideLoop = true;
+    IsPoolWorker = true;
+    for (;;)
+    {
+      std::uint64_t state = 0;
+      const auto published = [&]
+      {
+        state = this->State.load(std::memory_order_acquire);
+        return (state >> WantedBits) != seen;
+      };
+      if (!Spin(published))
+      {
+        std::unique_lock<std::mutex> lock(this->Mutex);
+        this->Wake.wait(lock, published);
+      }
+      seen = state >> WantedBits;
+      if (index >= (state & WantedMask))
+      {
+        continue;
+      }
+      this->TakeChunks();
+      if (this->Busy.fetch_sub(1, std::memory_order_acq_rel) == 1)
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        this->Done.notify_one();
+      }
+    }
+  }
+
+  LoopPool() = default;
+
+  std::mutex Running; // held by the thread whose loop runs
+  std::mutex Mutex;   // orders the sleeps and wake-ups
+  std::condition_variable Wake;
+  std::condition_variable Done;
+  std::vector<std::thread> Workers;
+  // The loop's generation and the number of workers it asks for, in one word so that a worker
+  // reads both of the same loop.
+  std::atomic<std::uint64_t> State{ 0 };
+  std::atomic<int> Busy{ 0 };
+  void (*Body)(void*, vtkIdType, vtkIdType) = nullptr;
+  void* Functor = nullptr;
+  vtkIdType Last = 0;
+  vtkIdType Grain = 1;
+  vtkIdType Divisor = 0;
+  std::atomic<vtkIdType> Next{ 0 };
+};
+
 // vtkPointCloudUtilities::NewLocator's locator: the first BuildLocator() builds, later ones
 // return at once.
 class BuildOnceLocator : public vtkStaticPointLocator
@@ -75,8 +264,13 @@ void vtkPointCloudUtilities::GenerateVertexCells(vtkPolyData* pd)
   connectivity->SetNumberOfValues(n);
   vtkIdType* off = offsets->GetPointer(0);
   vtkIdType* conn = connectivity->GetPointer(0);
-  std::iota(off, off + n + 1, vtkIdType(0));
-  std::iota(conn, conn + n, vtkIdType(0));
+  // Threaded for the first writes to the new pages (16 bytes a point).
+  For(0, n + 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::iota(off + begin, off + end, begin);
+      std::iota(conn + begin, conn + std::min(end, n), begin);
+    });
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
   pd->SetVerts(verts);
@@ -210,7 +404,7 @@ std::vector<double> vtkPointCloudUtilities::GetCoordinates(vtkPoints* points)
 {
   const vtkIdType n = points->GetNumberOfPoints();
   std::vector<double> xyz(3 * static_cast<std::size_t>(n));
-  vtkSMPTools::For(0, n,
+  For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -219,6 +413,26 @@ std::vector<double> vtkPointCloudUtilities::GetCoordinates(vtkPoints* points)
       }
     });
   return xyz;
+}
+
+vtkSmartPointer<vtkPoints> vtkPointCloudUtilities::CopyAsDouble(vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> array;
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(n);
+  double* xyz = array->GetPointer(0);
+  For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        points->GetPoint(i, xyz + 3 * i);
+      }
+    });
+  auto copy = vtkSmartPointer<vtkPoints>::New();
+  copy->SetData(array);
+  return copy;
 }
 
 vtkSmartPointer<vtkPolyData> vtkPointCloudUtilities::WrapCoordinates(std::vector<double>& xyz)
@@ -319,7 +533,7 @@ double vtkPointCloudUtilities::ComputeAverageSpacing(std::vector<double>& xyz, i
   std::vector<double> spacing(static_cast<std::size_t>(n));
   vtkSMPThreadLocalObject<vtkIdList> localIds;
   vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> localNearest;
-  vtkSMPTools::For(0, n,
+  For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkIdList* ids = localIds.Local();
@@ -353,7 +567,7 @@ double vtkPointCloudUtilities::KNearestStartingRadius(
     BucketPoints(xyz, diagonal / std::cbrt(static_cast<double>(std::max<vtkIdType>(n, 1))));
   std::vector<double> distances(static_cast<std::size_t>(samples));
   vtkSMPThreadLocal<std::vector<std::pair<double, std::int64_t>>> localNearest;
-  vtkSMPTools::For(0, samples,
+  For(0, samples,
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<std::pair<double, std::int64_t>>& nearest = localNearest.Local();
@@ -377,7 +591,7 @@ std::vector<int> vtkPointCloudUtilities::CountNeighbors(
   }
   const pcc::BucketedPoints grid = BucketPoints(xyz, 0.5 * radius);
   const double r2 = radius * radius;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(counts.size()),
+  For(0, static_cast<vtkIdType>(counts.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType s = begin; s < end; ++s)
@@ -448,7 +662,7 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
   const std::int64_t row = grid.Divisions[0];
   const std::int64_t slab = row * grid.Divisions[1];
   std::vector<std::uint32_t> bucket(static_cast<std::size_t>(n));
-  vtkSMPTools::For(0, n,
+  For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -465,31 +679,106 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
     });
   // A counting sort: the points of a bucket in increasing id, so the sorted index of a point is a
   // function of the data only, for any thread count, and a walk visits the points within a ball
-  // in increasing sorted index.
-  grid.Offsets.assign(static_cast<std::size_t>(slab * grid.Divisions[2]) + 1, 0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    ++grid.Offsets[bucket[i] + 1];
-  }
-  std::partial_sum(grid.Offsets.begin(), grid.Offsets.end(), grid.Offsets.begin());
+  // in increasing sorted index. Threaded by ranges of buckets, each task reading every point's
+  // bucket and taking those in its range (on one thread the sort was a third of the grid's
+  // time, and the grid is built 240 times in a consolidation's repulsion). Offsets[b] first
+  // counts bucket b, then (a running sum) ends it; the points, taken from the last id down,
+  // count it back to its start.
+  const std::int64_t buckets = slab * grid.Divisions[2];
+  grid.Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
   grid.Ids.resize(static_cast<std::size_t>(n));
   grid.Coordinates.resize(3 * static_cast<std::size_t>(n));
-  // Each point goes to the first free place of its bucket, Offsets[b] counting up to the start of
-  // bucket b + 1; then the offsets move up by one bucket.
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const std::uint32_t s = grid.Offsets[bucket[i]]++;
-    grid.Ids[s] = i;
-    std::copy_n(&xyz[3 * i], 3, &grid.Coordinates[3 * s]);
-  }
-  std::copy_backward(grid.Offsets.begin(), grid.Offsets.end() - 1, grid.Offsets.end());
-  grid.Offsets[0] = 0;
+  const int ranges = n < 4096 ? 1 : std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  const auto low = [&](int r) { return static_cast<std::uint32_t>(buckets * r / ranges); };
+  std::vector<std::uint32_t> totals(static_cast<std::size_t>(ranges) + 1, 0);
+  For(0, ranges, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const std::uint32_t first = low(static_cast<int>(r));
+        const std::uint32_t last = low(static_cast<int>(r) + 1);
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          // Only the range's own counters are touched: another task writes the others.
+          if (bucket[i] >= first && bucket[i] < last)
+          {
+            ++grid.Offsets[bucket[i]];
+          }
+        }
+        std::partial_sum(
+          grid.Offsets.begin() + first, grid.Offsets.begin() + last, grid.Offsets.begin() + first);
+        totals[r + 1] = first < last ? grid.Offsets[last - 1] : 0;
+      }
+    });
+  std::partial_sum(totals.begin(), totals.end(), totals.begin());
+  For(0, ranges, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const std::uint32_t first = low(static_cast<int>(r));
+        const std::uint32_t last = low(static_cast<int>(r) + 1);
+        for (std::uint32_t b = first; b < last; ++b)
+        {
+          grid.Offsets[b] += totals[r];
+        }
+        for (vtkIdType i = n - 1; i >= 0; --i)
+        {
+          if (bucket[i] >= first && bucket[i] < last)
+          {
+            const std::uint32_t s = --grid.Offsets[bucket[i]];
+            grid.Ids[s] = i;
+            std::copy_n(&xyz[3 * i], 3, &grid.Coordinates[3 * s]);
+          }
+        }
+      }
+    });
+  grid.Offsets[static_cast<std::size_t>(buckets)] = static_cast<std::uint32_t>(n);
   return grid;
 }
 
 bool vtkPointCloudUtilities::IsDesignatedThread()
 {
-  return !vtkSMPTools::IsParallelScope() || vtkSMPTools::GetSingleThread();
+  // The thread that starts a LoopPool loop takes chunks outside any vtkSMPTools scope.
+  return !IsPoolWorker && (!vtkSMPTools::IsParallelScope() || vtkSMPTools::GetSingleThread());
+}
+
+void vtkPointCloudUtilities::RunLoop(
+  vtkIdType first, vtkIdType last, vtkIdType grain, LoopBody body, void* functor)
+{
+  if (last <= first)
+  {
+    return;
+  }
+  const vtkIdType n = last - first;
+  const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  // The automatic grain: VTK's (a quarter of the range per thread) for vtkSMPTools; on the kept
+  // threads guided chunks of at least 1/64 of the range per thread (bench scan at 2 threads:
+  // 2 % faster than VTK's, mostly in the repulsion, whose steps differ in cost).
+  const bool automatic = grain <= 0;
+  if (automatic)
+  {
+    grain = std::max<vtkIdType>(1, n / (4 * threads));
+  }
+  const bool kept = std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0;
+  if (kept && (threads == 1 || grain >= n || InsideLoop || vtkSMPTools::IsParallelScope()))
+  {
+    for (vtkIdType from = first; from < last; from += grain)
+    {
+      body(functor, from, std::min(from + grain, last));
+    }
+    return;
+  }
+  if (kept &&
+    LoopPool::Get().Run(first, last, automatic ? std::max<vtkIdType>(1, n / (64 * threads)) : grain,
+      automatic ? 2 * threads : 0, threads, body, functor))
+  {
+    return;
+  }
+  // Other backends, and a loop while another thread's loop holds the pool.
+  vtkSMPTools::For(
+    first, last, grain, [&](vtkIdType begin, vtkIdType end) { body(functor, begin, end); });
 }
 
 void vtkPointCloudUtilities::PrintSelf(ostream& os, vtkIndent indent)

@@ -16,10 +16,11 @@
 
 #include "vtkSmartPointer.h" // For the wrapped coordinates
 
-#include <limits>  // For CountNeighbors' default cap
-#include <string>  // For std::string
-#include <utility> // For std::pair
-#include <vector>  // For coordinate arrays
+#include <limits>      // For CountNeighbors' default cap
+#include <string>      // For std::string
+#include <type_traits> // For For's functor checks
+#include <utility>     // For std::pair
+#include <vector>      // For coordinate arrays
 
 class vtkDataArray;
 class vtkDataSet;
@@ -101,12 +102,15 @@ public:
   ///@{
   /**
    * The filters' shared glue between VTK data and the kernels' plain arrays:
-   * GetCoordinates copies the points as xyz triples in double (threaded); WrapCoordinates makes a
-   * point set over `xyz` (shared, not copied: keep `xyz` alive and unchanged while it is used)
-   * for a locator; GetFlags reads the nonzero entries of a one-component array as 0/1 (`missing`
-   * for every point when there is no array).
+   * GetCoordinates copies the points as xyz triples in double (threaded); CopyAsDouble copies
+   * them into new double vtkPoints (threaded: vtkPoints::DeepCopy of float points into double
+   * ones converts one value at a time on one thread, 50 ms for a 200k-point scan); WrapCoordinates
+   * makes a point set over `xyz` (shared, not copied: keep `xyz` alive and unchanged while it is
+   * used) for a locator; GetFlags reads the nonzero entries of a one-component array as 0/1
+   * (`missing` for every point when there is no array).
    */
   static std::vector<double> GetCoordinates(vtkPoints* points);
+  static vtkSmartPointer<vtkPoints> CopyAsDouble(vtkPoints* points);
   static vtkSmartPointer<vtkPolyData> WrapCoordinates(std::vector<double>& xyz);
   static std::vector<unsigned char> GetFlags(
     vtkDataArray* array, vtkIdType n, unsigned char missing);
@@ -180,8 +184,9 @@ public:
   static int ConfigureThreads(int numberOfThreads = 0);
 
   /**
-   * True on the one thread of a vtkSMPTools loop that should call CheckAbort() and report
-   * progress, and true outside any parallel scope. Use it instead of
+   * True on the one thread of a loop that should call CheckAbort() and report progress (for
+   * For's loops the thread that started the loop; for a vtkSMPTools loop VTK's single thread),
+   * and true outside any parallel scope. Use it instead of
    * vtkSMPTools::GetSingleThread(), which in VTK 9.2 crashes with the STDThread backend when a
    * loop runs inline on the calling thread (a range no longer than the grain). Ask once per
    * range of a loop, not per element: the answer holds for the whole range, and the lookup was
@@ -189,11 +194,54 @@ public:
    */
   static bool IsDesignatedThread();
 
+#ifndef __VTK_WRAP__
+  /**
+   * vtkSMPTools::For(first, last, grain, functor) for the filters' loops: functor(begin, end)
+   * over chunks of [first, last) of `grain` indices (0: automatic, chunks that shrink as the
+   * range runs out), with vtkSMPTools' backend and thread count. With the STDThread backend the
+   * chunks run on threads that are kept from one loop to the next (the calling thread takes
+   * chunks too): VTK 9.2's STDThread backend starts and joins new threads in every loop, about
+   * 100 us a loop on this project's 2-core VM, and a consolidation of 200k points runs 2,000
+   * loops (40 repulsion iterations of 5 loops, every pass). Other backends, one thread, and a
+   * loop inside another loop run as vtkSMPTools runs them. Functors with Initialize() or
+   * Reduce() are for vtkSMPTools::For itself (their per-thread setup is not done here).
+   */
+  template<typename Functor>
+  static void For(vtkIdType first, vtkIdType last, vtkIdType grain, Functor&& functor)
+  {
+    using F = typename std::remove_reference<Functor>::type;
+    static_assert(!HasInitialize<F>::value, "use vtkSMPTools::For for a functor with Initialize");
+    RunLoop(
+      first, last, grain,
+      [](void* f, vtkIdType begin, vtkIdType end) { (*static_cast<F*>(f))(begin, end); },
+      const_cast<void*>(static_cast<const void*>(&functor)));
+  }
+  template<typename Functor>
+  static void For(vtkIdType first, vtkIdType last, Functor&& functor)
+  {
+    For(first, last, 0, std::forward<Functor>(functor));
+  }
+#endif
+
 protected:
   vtkPointCloudUtilities() = default;
   ~vtkPointCloudUtilities() override = default;
 
 private:
+#ifndef __VTK_WRAP__
+  template<typename F, typename = void>
+  struct HasInitialize : std::false_type
+  {
+  };
+  template<typename F>
+  struct HasInitialize<F, decltype(std::declval<F&>().Initialize(), void())> : std::true_type
+  {
+  };
+  using LoopBody = void (*)(void* functor, vtkIdType begin, vtkIdType end);
+  static void RunLoop(
+    vtkIdType first, vtkIdType last, vtkIdType grain, LoopBody body, void* functor);
+#endif
+
   vtkPointCloudUtilities(const vtkPointCloudUtilities&) = delete;
   void operator=(const vtkPointCloudUtilities&) = delete;
 };

@@ -9,10 +9,10 @@
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointCloudUtilities.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
 
 #include <algorithm>
@@ -317,7 +317,7 @@ int vtkSampleShapeSource::RequestData(
       values->SetName("TwoLegsFunction");
       values->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
       float* v = values->GetPointer(0);
-      vtkSMPTools::For(0, dims[2],
+      vtkPointCloudUtilities::For(0, dims[2],
         [&](vtkIdType k0, vtkIdType k1)
         {
           for (vtkIdType k = k0; k < k1; ++k)
@@ -359,7 +359,7 @@ int vtkSampleShapeSource::RequestData(
       normals->SetName("Normals");
       normals->SetNumberOfComponents(3);
       normals->SetNumberOfTuples(n);
-      vtkSMPTools::For(0, n,
+      vtkPointCloudUtilities::For(0, n,
         [&](vtkIdType b, vtkIdType e)
         {
           const double step = 1e-6;

@@ -13,7 +13,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -138,7 +137,7 @@ public:
 
       const std::size_t numberOfBands = raster.GetNumberOfBands();
       std::vector<BandPoints> bands(numberOfBands);
-      vtkSMPTools::For(0, static_cast<vtkIdType>(numberOfBands), 1,
+      vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(numberOfBands), 1,
         [&](vtkIdType begin, vtkIdType end)
         {
           const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
@@ -527,7 +526,7 @@ int vtkVirtualScanner::RequestData(
     lo[c] = bounds[2 * c] - OutlierBoxGrowth * diagonal;
     hi[c] = bounds[2 * c + 1] + OutlierBoxGrowth * diagonal;
   }
-  vtkSMPTools::For(0, numberOfBox,
+  vtkPointCloudUtilities::For(0, numberOfBox,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -541,7 +540,7 @@ int vtkVirtualScanner::RequestData(
       }
     });
   const double range = this->NearOutlierRange * diagonal;
-  vtkSMPTools::For(0, numberOfNear,
+  vtkPointCloudUtilities::For(0, numberOfNear,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)

@@ -42,7 +42,7 @@ template<typename Weight>
 std::vector<vtkIdType> Draw(vtkIdType n, vtkIdType count, std::uint64_t seed, Weight weight)
 {
   std::vector<std::pair<double, vtkIdType>> keys(static_cast<std::size_t>(n));
-  vtkSMPTools::For(0, n,
+  vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -269,7 +269,7 @@ int vtkWLOPFilter::RequestData(
     // takes a quarter of a second).
     const vtkIdType ranges = std::min<vtkIdType>(
       numberOfPoints, 2 * std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
-    vtkSMPTools::For(0, ranges, 1,
+    vtkPointCloudUtilities::For(0, ranges, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         const bool designated = vtkPointCloudUtilities::IsDesignatedThread();
@@ -306,13 +306,13 @@ int vtkWLOPFilter::RequestData(
       vtkPointCloudUtilities::BucketPoints(particles, 0.25 * cutoff);
     if (mu > 0.0)
     {
-      vtkSMPTools::For(0, numberOfParticles,
+      vtkPointCloudUtilities::For(0, numberOfParticles,
         [&](vtkIdType begin, vtkIdType end)
         { ParticleDensities(particleGrid, h, begin, end, particleDensity.data()); });
     }
 
     vtkSMPThreadLocal<double> localMaximumMove(0.0);
-    vtkSMPTools::For(0, numberOfParticles,
+    vtkPointCloudUtilities::For(0, numberOfParticles,
       [&](vtkIdType begin, vtkIdType end)
       {
         double& maximumMove = localMaximumMove.Local();

@@ -2,12 +2,16 @@
 // same fixed divisions (the bucket walks of Kernels/BucketedPoints.h and the sums' order rest on
 // it), on point sets whose bounds are flat, degenerate or far from the origin; the ids are
 // sorted within a bucket, the coordinates follow them, and the grid is coarsened beyond 4
-// buckets a point.
+// buckets a point. vtkPointCloudUtilities::For: every index once at any thread count and grain,
+// really on several threads, nested loops inline, one designated thread, the caller's exception
+// passed on after the workers, loops from two threads at once, the Sequential backend, and a
+// child process made by fork().
 #include "vtkPointCloudUtilities.h"
 
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 
@@ -17,10 +21,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -102,6 +116,26 @@ TEST(PointCloudUtilities, BucketPointsHasTheLocatorsBuckets)
   EXPECT_EQ(grid.Divisions[1], 5);
   EXPECT_EQ(grid.Divisions[2], 35);
   ExpectLocatorBuckets(grid, xyz);
+}
+
+TEST(PointCloudUtilities, BucketPointsIsTheSameAtAnyThreadCount)
+{
+  // 60k points, every tenth repeated at the end (so buckets hold ids far apart), sorted by
+  // ranges of buckets on 1-7 threads.
+  const double low[3] = { 0.0, 0.0, 0.0 };
+  const double high[3] = { 1.0, 1.0, 0.2 };
+  std::vector<double> xyz = Box(60000, low, high, 5);
+  for (std::size_t i = 0; i < 60000; i += 10)
+  {
+    xyz.insert(xyz.end(), xyz.begin() + 3 * i, xyz.begin() + 3 * i + 3);
+  }
+  for (int threads : { 1, 2, 3, 7 })
+  {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    vtkSMPTools::Initialize(threads);
+    ExpectLocatorBuckets(vtkPointCloudUtilities::BucketPoints(xyz, 0.01), xyz);
+  }
+  vtkPointCloudUtilities::ConfigureThreads(0);
 }
 
 TEST(PointCloudUtilities, BucketPointsOnFlatAndDegenerateSets)
@@ -211,4 +245,205 @@ TEST(PointCloudUtilities, CountNeighborsOnALattice)
   EXPECT_EQ(capped[5 + 10 * 5 + 100 * 5], 10);
   // A radius of 0 counts the point itself only.
   EXPECT_EQ(vtkPointCloudUtilities::CountNeighbors(lattice, 0.0)[555], 1);
+}
+
+namespace
+{
+// How often each index of [first, last) was visited by vtkPointCloudUtilities::For, with the
+// longest chunk and the threads that ran chunks; `pause` makes each chunk take that long, so
+// that the workers get some of them.
+struct Visits
+{
+  std::vector<std::atomic<int>> Count;
+  std::atomic<vtkIdType> LongestChunk{ 0 };
+  std::mutex Mutex;
+  std::set<std::thread::id> Threads;
+
+  Visits(vtkIdType first, vtkIdType last, vtkIdType grain,
+    std::chrono::microseconds pause = std::chrono::microseconds(0))
+    : Count(static_cast<std::size_t>(last - first))
+  {
+    vtkPointCloudUtilities::For(first, last, grain,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          ++this->Count[static_cast<std::size_t>(i - first)];
+        }
+        vtkIdType longest = this->LongestChunk.load();
+        while (
+          end - begin > longest && !this->LongestChunk.compare_exchange_weak(longest, end - begin))
+        {
+        }
+        std::this_thread::sleep_for(pause);
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        this->Threads.insert(std::this_thread::get_id());
+      });
+  }
+
+  bool EachOnce() const
+  {
+    return std::all_of(
+      this->Count.begin(), this->Count.end(), [](const std::atomic<int>& c) { return c == 1; });
+  }
+};
+} // namespace
+
+TEST(PointCloudUtilities, ForVisitsEveryIndexOnceOnSeveralThreads)
+{
+  for (int threads : { 1, 2, 3, 7 })
+  {
+    vtkSMPTools::Initialize(threads);
+    for (vtkIdType grain : { 0, 1, 7, 5000 })
+    {
+      SCOPED_TRACE("threads " + std::to_string(threads) + ", grain " + std::to_string(grain));
+      const Visits visits(-3, 997, grain);
+      EXPECT_TRUE(visits.EachOnce());
+      if (grain > 0)
+      {
+        EXPECT_LE(visits.LongestChunk, grain);
+      }
+      EXPECT_TRUE(Visits(5, 6, grain).EachOnce());
+      EXPECT_TRUE(Visits(4, 4, grain).EachOnce());
+    }
+    // 40 chunks of 2 ms: every thread takes some.
+    const Visits slow(0, 40, 1, std::chrono::microseconds(2000));
+    EXPECT_TRUE(slow.EachOnce());
+    // vtkSMPTools caps the count at the hardware's threads.
+    EXPECT_EQ(slow.Threads.size(),
+      static_cast<std::size_t>(std::min(threads, vtkSMPTools::GetEstimatedNumberOfThreads())));
+  }
+  vtkPointCloudUtilities::ConfigureThreads(0);
+}
+
+TEST(PointCloudUtilities, ForNestedRunsInlineAndOneThreadIsDesignated)
+{
+  vtkSMPTools::Initialize(2);
+  EXPECT_TRUE(vtkPointCloudUtilities::IsDesignatedThread());
+  std::mutex mutex;
+  std::set<std::thread::id> designated;
+  std::set<std::thread::id> others;
+  std::vector<std::atomic<int>> count(100 * 50);
+  std::atomic<bool> inline_{ true };
+  vtkPointCloudUtilities::For(0, 100, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      const std::thread::id self = std::this_thread::get_id();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        (vtkPointCloudUtilities::IsDesignatedThread() ? designated : others).insert(self);
+      }
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        vtkPointCloudUtilities::For(0, 50,
+          [&](vtkIdType b, vtkIdType e)
+          {
+            inline_ = inline_ && std::this_thread::get_id() == self;
+            for (vtkIdType j = b; j < e; ++j)
+            {
+              ++count[static_cast<std::size_t>(i * 50 + j)];
+            }
+          });
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    });
+  EXPECT_TRUE(inline_);
+  EXPECT_TRUE(
+    std::all_of(count.begin(), count.end(), [](const std::atomic<int>& c) { return c == 1; }));
+  // The calling thread is the designated one, and only it.
+  EXPECT_EQ(designated, std::set<std::thread::id>{ std::this_thread::get_id() });
+  EXPECT_EQ(
+    others.size(), static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads() - 1));
+  EXPECT_EQ(others.count(std::this_thread::get_id()), 0u);
+  vtkPointCloudUtilities::ConfigureThreads(0);
+}
+
+TEST(PointCloudUtilities, ForPassesOnTheCallersExceptionOnceTheWorkersAreDone)
+{
+  vtkSMPTools::Initialize(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> running{ 0 };
+  std::atomic<int> runningAtCatch{ -1 };
+  try
+  {
+    vtkPointCloudUtilities::For(0, 200, 1,
+      [&](vtkIdType, vtkIdType)
+      {
+        if (std::this_thread::get_id() == caller)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          throw std::runtime_error("caller's chunk");
+        }
+        ++running;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        --running;
+      });
+    ADD_FAILURE() << "no exception";
+  }
+  catch (const std::runtime_error&)
+  {
+    runningAtCatch = running.load();
+  }
+  EXPECT_EQ(runningAtCatch, 0);
+  // The pool still runs loops.
+  EXPECT_TRUE(Visits(0, 1000, 0).EachOnce());
+  vtkPointCloudUtilities::ConfigureThreads(0);
+}
+
+TEST(PointCloudUtilities, ForFromTwoThreadsAtOnce)
+{
+  vtkSMPTools::Initialize(2);
+  std::atomic<int> good{ 0 };
+  const auto loops = [&]
+  {
+    for (int k = 0; k < 200; ++k)
+    {
+      good += Visits(0, 1000 + k, 0).EachOnce();
+    }
+  };
+  std::thread a(loops);
+  std::thread b(loops);
+  a.join();
+  b.join();
+  EXPECT_EQ(good, 400);
+  vtkPointCloudUtilities::ConfigureThreads(0);
+}
+
+TEST(PointCloudUtilities, ForOnTheSequentialBackend)
+{
+  const std::string backend = vtkSMPTools::GetBackend();
+  vtkSMPTools::SetBackend("Sequential");
+  const Visits visits(0, 1000, 10);
+  EXPECT_TRUE(visits.EachOnce());
+  EXPECT_EQ(visits.Threads, std::set<std::thread::id>{ std::this_thread::get_id() });
+  vtkSMPTools::SetBackend(backend.c_str());
+}
+
+TEST(PointCloudUtilities, ForInAChildMadeByFork)
+{
+  // The parent's kept threads do not exist in a child: its loops must not wait for them.
+  vtkSMPTools::Initialize(2);
+  ASSERT_TRUE(Visits(0, 1000, 0).EachOnce());
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    const Visits visits(0, 40, 1, std::chrono::microseconds(1000));
+    _exit(visits.EachOnce() && visits.Threads.size() == 2 ? 0 : 1);
+  }
+  int status = -1;
+  pid_t done = 0;
+  for (int wait = 0; wait < 1000 && done == 0; ++wait)
+  {
+    done = waitpid(child, &status, WNOHANG);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (done == 0)
+  {
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+    FAIL() << "the child's loop hung";
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  vtkPointCloudUtilities::ConfigureThreads(0);
 }
