@@ -28,6 +28,7 @@
 
 #include "Kernels/AlgebraicQuadric.h"
 #include "Kernels/BucketedPoints.h"
+#include "Kernels/PCANormal.h"
 #include "Kernels/Statistics.h"
 #include "Kernels/WLOP.h"
 
@@ -620,6 +621,14 @@ int vtkIterativeConsolidation::RequestData(
   auto points = vtkSmartPointer<vtkPolyData>::New();
   {
     const vtkSmartPointer<vtkPoints> xyz = vtkPointCloudUtilities::CopyAsDouble(input->GetPoints());
+    // A line has no surface: locally, rounding of the coordinates would decide the normals.
+    if (pcc::PCANormal(
+          static_cast<const double*>(xyz->GetVoidPointer(0)), static_cast<std::size_t>(n))
+          .Status == pcc::PCANormalStatus::Collinear)
+    {
+      vtkErrorMacro("All input points lie on one line: there is no surface to consolidate.");
+      return 1;
+    }
     points->SetPoints(xyz);
     points->GetPointData()->PassData(input->GetPointData());
     points->GetPointData()->AddArray(Flags("Inserted", n, 0));

@@ -298,6 +298,13 @@ int vtkOrientedNormalEstimation::RequestData(
         inputPoints->GetPoint(i, &points[3 * i]);
       }
     });
+  // Rounding of the coordinates would decide the normals across a line (float coordinates of a
+  // line leave about 1e-7 of its length off it, more than a neighbourhood's collinear test allows).
+  if (pcc::PCANormal(points.data(), points.size() / 3).Status == pcc::PCANormalStatus::Collinear)
+  {
+    vtkErrorMacro("All input points lie on one line: every direction across it is a normal.");
+    return 1;
+  }
 
   // --- Neighbours, PCA normals, projections.
   const int k = static_cast<int>(std::min<vtkIdType>(this->NumberOfNeighbors, n - 1));

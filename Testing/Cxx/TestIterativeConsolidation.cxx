@@ -540,6 +540,17 @@ TEST(IterativeConsolidation, BadInputGivesErrorAndEmptyOutput)
   check(cloud(0, 1.0), "empty");
   check(cloud(10, 1.0), "too few points");
   check(cloud(1000, 0.0), "all points identical");
+  // Float coordinates of a line leave it by about 1e-7 of its length: not enough for a surface.
+  vtkNew<vtkPoints> floats;
+  floats->SetDataTypeToFloat();
+  for (int i = 0; i < 5000; ++i)
+  {
+    const double t = 0.000731 * i;
+    floats->InsertNextPoint(t, 2.0 * t, 3.0 * t + 0.5);
+  }
+  vtkNew<vtkPolyData> line;
+  line->SetPoints(floats);
+  check(line, "collinear points");
   auto nan = MakeScan("sphere", 5000, 0.0).Points;
   nan->GetPoints()->SetPoint(7, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
   check(nan, "NaN coordinate");

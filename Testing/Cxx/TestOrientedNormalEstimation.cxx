@@ -703,8 +703,19 @@ TEST(OrientedNormalEstimation, BadInputGivesAnErrorAndEmptyOutput)
   }
   auto withNaN = NoisyPlane(100, 0.0, 0.01);
   withNaN->GetPoints()->SetPoint(17, 0.5, nan, 0.0);
+  // Float coordinates of a line leave it by about 1e-7 of its length, which passes the
+  // neighbourhoods' collinear test: rounding must not decide the normals.
+  auto floatLine = Cloud({});
+  vtkNew<vtkPoints> floats;
+  floats->SetDataTypeToFloat();
+  for (int i = 0; i < 5000; ++i)
+  {
+    const double t = 0.000731 * i;
+    floats->InsertNextPoint(t, 2.0 * t, 3.0 * t + 0.5);
+  }
+  floatLine->SetPoints(floats);
   const std::vector<vtkSmartPointer<vtkPolyData>> inputs = { Cloud({}), Cloud({ 0, 0, 0 }),
-    Cloud({ 0, 0, 0, 1, 1, 1 }), Cloud(line), Cloud(same), withNaN };
+    Cloud({ 0, 0, 0, 1, 1, 1 }), Cloud(line), Cloud(same), withNaN, floatLine };
   for (std::size_t c = 0; c < inputs.size(); ++c)
   {
     vtkNew<vtkOrientedNormalEstimation> filter;
