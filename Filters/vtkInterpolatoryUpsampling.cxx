@@ -349,9 +349,12 @@ int vtkInterpolatoryUpsampling::RequestData(
   {
     const double packing = 0.5 * std::sqrt(3.0) * minimumSpacing2;
     const double estimate = 1.5 * static_cast<double>(numberOfParticles) * 0.25 * h * h / packing;
+    // At most 10 million new points (the default cap) are reserved: without a cap a tiny spacing
+    // would ask for more than any memory holds (1e15 points in a test), and beyond it the rounds
+    // grow the arrays as they go.
     const double capacity = std::min(estimate,
       static_cast<double>(numberOfParticles) +
-        static_cast<double>(this->MaximumNumberOfInsertedPoints));
+        std::min(static_cast<double>(this->MaximumNumberOfInsertedPoints), 1e7));
     xyz.reserve(3 * static_cast<std::size_t>(capacity));
     normals.reserve(3 * static_cast<std::size_t>(capacity));
   }

@@ -728,6 +728,15 @@ TEST(InterpolatoryUpsampling, StopsAtTheInsertedPointCap)
   EXPECT_EQ(warnings.Count, 1);
   EXPECT_EQ(up->GetNumberOfRoundsRun(), 3);
 
+  // No cap: the room reserved for the points the spacing allows (about 1e15 here) cannot be
+  // had, and one round runs as it would without the reservation.
+  up->SetMaximumNumberOfInsertedPoints(VTK_ID_MAX);
+  up->SetMaximumNumberOfRounds(1);
+  out = Upsample(up, sphere);
+  EXPECT_GT(out->GetNumberOfPoints(), 2000);
+  EXPECT_EQ(up->GetNumberOfRoundsRun(), 1);
+  EXPECT_EQ(warnings.Count, 1);
+
   up->SetMaximumNumberOfRounds(0);
   EXPECT_EQ(Upsample(up, sphere)->GetNumberOfPoints(), 0);
   EXPECT_EQ(warnings.Count, 1);
