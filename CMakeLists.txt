@@ -41,7 +41,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The VTK modules our module depends on (see Filters/vtk.module); find_package needs the same list.
 set(pcc_vtk_components
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersPoints FiltersSources IOCore
-  IOXML)
+  IOXML IOXMLParser)
 # ... and those the command-line tool adds (PNG rendering).
 set(pcc_cli_components ImagingCore IOGeometry IOImage RenderingCore RenderingFreeType RenderingOpenGL2)
 

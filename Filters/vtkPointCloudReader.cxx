@@ -13,6 +13,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkInputStream.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointCloudUtilities.h"
@@ -21,7 +22,11 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -44,7 +49,7 @@ vtkStandardNewMacro(vtkPointCloudReader);
 
 namespace
 {
-constexpr const char* SupportedExtensions = ".ply .xyz .txt .pts .csv .pcd .vtp .off .obj";
+constexpr const char* SupportedExtensions = ".ply .xyz .txt .pts .csv .pcd .vtp .vtu .off .obj";
 
 #ifdef VTK_WORDS_BIGENDIAN
 constexpr bool HostIsBigEndian = true;
@@ -104,6 +109,7 @@ enum class Format
   CSV,
   PCD,
   VTP,
+  VTU,
   OFF,
   OBJ
 };
@@ -113,7 +119,7 @@ Format FormatOf(const std::string& fileName)
   static const std::map<std::string, Format> byExtension = { { ".ply", Format::PLY },
     { ".xyz", Format::XYZ }, { ".txt", Format::XYZ }, { ".pts", Format::PTS },
     { ".csv", Format::CSV }, { ".pcd", Format::PCD }, { ".vtp", Format::VTP },
-    { ".off", Format::OFF }, { ".obj", Format::OBJ } };
+    { ".vtu", Format::VTU }, { ".off", Format::OFF }, { ".obj", Format::OBJ } };
   const std::string ext =
     vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(fileName));
   const auto it = byExtension.find(ext);
@@ -2058,16 +2064,22 @@ vtkSmartPointer<vtkPolyData> ReadPCD(const Context& ctx)
 }
 
 //------------------------------------------------------------------------------------------------
-// VTP through vtkXMLPolyDataReader, whose errors are caught and reported as this reader's own.
+// VTK XML files (.vtp, .vtu) through VTK's XML readers, whose errors are caught and reported as
+// this reader's own.
 
+// Keeps the first error only: VTK follows it with others that repeat it ("Error parsing input
+// file", the executive's "returned failure").
 void CollectError(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  std::string& errors = *static_cast<std::string*>(clientData);
-  std::string text = callData ? static_cast<const char*>(callData) : "unknown error";
+  std::string& error = *static_cast<std::string*>(clientData);
+  if (!error.empty())
+  {
+    return;
+  }
+  const std::string text = callData ? static_cast<const char*>(callData) : "unknown error";
   // Drop VTK's "ERROR: In file.cxx, line N\nclass (0x...): " preamble: its line number is VTK's.
   const size_t preamble = text.find("): ");
-  text = std::string(Trim(preamble == std::string::npos ? text : text.substr(preamble + 3)));
-  errors += (errors.empty() ? "" : "; ") + text;
+  error = std::string(Trim(preamble == std::string::npos ? text : text.substr(preamble + 3)));
 }
 
 // The active normals, whatever their name or type, become float "Normals" (the project's
@@ -2100,155 +2112,291 @@ void NormalizeNormals(vtkPointData* pd)
   pd->SetNormals(converted);
 }
 
-// The value of the attribute `name` in the XML tag `tag`; empty when it has none.
-std::string AttributeOf(std::string_view tag, const std::string& name)
+// The parser of VTK's XML readers, made safe for today's expat and for corrupted files.
+//
+// 1. Expat's reparse deferral. VTK 9.2's vtkXMLDataParser stops parsing at "<AppendedData": it
+//    passes expat the rest of that tag, then a made-up "/>" and "</VTKFile>", and reads on until
+//    the AppendedData element's callback has noted where the data start. Since expat 2.6 (on
+//    Debian 12 since libexpat1 2.5.0-1+deb12u2, the fix for CVE-2023-52425) expat holds a partial
+//    token back until its input has doubled, so that callback has not come when the made-up end is
+//    passed: the parser reads on, feeds the raw appended bytes to expat and fails with "not
+//    well-formed (invalid token)". As VTK 9.4 does (vtkXMLDataParser::AppendedDataFound), this
+//    parser stops reading once it has passed the made-up end; the final call to XML_Parse, which
+//    vtkXMLParser::Parse makes after its read loop, then delivers what expat held back.
+// 2. Block headers. vtkXMLDataParser allocates and copies whatever the headers of binary data say
+//    (block count, block sizes), so a corrupted file can crash it. Once the XML is parsed, the
+//    header of every binary array, inline or appended, is read through the parser's own decoding
+//    streams (raw or base64) and checked against what the rest of the file can hold.
+class SafeXMLDataParser : public vtkXMLDataParser
 {
-  const std::string key = " " + name + "=\"";
-  const size_t at = tag.find(key);
-  if (at == std::string_view::npos)
-  {
-    return std::string();
-  }
-  const size_t begin = at + key.size();
-  const size_t end = tag.find('"', begin);
-  return std::string(tag.substr(begin, end == std::string_view::npos ? 0 : end - begin));
-}
+public:
+  static SafeXMLDataParser* New();
+  vtkTypeMacro(SafeXMLDataParser, vtkXMLDataParser);
+  using vtkXMLDataParser::Parse;
 
-// vtkXMLDataParser trusts the block headers of raw appended data and reads wherever they point,
-// so a corrupted file can crash it: every array's header is checked against the file first
-// (block counts and sizes that fit in the data, a last block no larger than the others).
-void CheckAppendedData(const std::string& file)
-{
-  const std::string text = ReadWholeFile(file);
-  const size_t appended = text.find("<AppendedData");
-  const size_t root = text.find("<VTKFile");
-  const size_t tagEnd = appended == std::string::npos ? appended : text.find('>', appended);
-  if (tagEnd == std::string::npos || root > appended ||
-    AttributeOf(std::string_view(text).substr(appended, tagEnd - appended), "encoding") != "raw")
+  int Parse() override
   {
-    return; // no raw appended data (or a broken file vtkXMLPolyDataReader reports itself)
-  }
-  const std::string_view head = std::string_view(text).substr(root, text.find('>', root) - root);
-  const size_t word = AttributeOf(head, "header_type") == "UInt64" ? 8 : 4;
-  const bool compressed = !AttributeOf(head, "compressor").empty();
-  const bool swap = (AttributeOf(head, "byte_order") == "BigEndian") != HostIsBigEndian;
-  const size_t underscore = text.find('_', tagEnd);
-  const size_t dataStart = underscore == std::string::npos ? text.size() : underscore + 1;
-  const size_t closing = text.rfind("</AppendedData>");
-  const size_t dataEnd =
-    closing == std::string::npos || closing < dataStart ? text.size() : closing;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-  const std::string_view arrays = std::string_view(text).substr(0, appended);
-  for (size_t at = arrays.find(" offset=\""); at != std::string_view::npos;
-       at = arrays.find(" offset=\"", at + 1))
-  {
-    const std::string value = AttributeOf(arrays.substr(at), "offset");
-    unsigned long long offset = 0;
-    const auto parsed = std::from_chars(value.data(), value.data() + value.size(), offset);
-    const auto corrupted = [&](const char* what)
+    this->PassedAppendedData = false;
+    if (!this->Superclass::Parse() || !this->Stream)
     {
-      return ReadError(Cat(file, ": corrupted appended data: the array at offset ", value, " ",
-        what, " (", dataEnd - std::min(dataEnd, dataStart), " bytes of appended data)"));
-    };
-    if (parsed.ec != std::errc() || offset > dataEnd - dataStart)
-    {
-      throw corrupted("starts outside the data");
+      return 0;
     }
-    size_t pos = dataStart + static_cast<size_t>(offset);
-    const auto next = [&]()
+    std::istream& in = *this->Stream;
+    in.clear();
+    in.seekg(0, std::ios::end);
+    this->FileSize = static_cast<vtkTypeInt64>(in.tellg());
+    const bool ok = this->CheckBinaryHeaders(this->RootElement);
+    in.clear();
+    return ok ? 1 : 0;
+  }
+
+protected:
+  SafeXMLDataParser() = default;
+  ~SafeXMLDataParser() override = default;
+
+  int ParseBuffer(const char* buffer, unsigned int count) override
+  {
+    const int ok = this->Superclass::ParseBuffer(buffer, count);
+    // The superclass has matched the whole of "<AppendedData" once it has made up the end.
+    this->PassedAppendedData =
+      this->PassedAppendedData || this->AppendedDataMatched == AppendedTagLength;
+    return ok;
+  }
+
+  int ParsingComplete() override
+  {
+    return this->PassedAppendedData || this->Superclass::ParsingComplete() ? 1 : 0;
+  }
+
+private:
+  static constexpr int AppendedTagLength = sizeof("<AppendedData") - 1;
+  bool PassedAppendedData = false;
+  vtkTypeInt64 FileSize = 0;
+
+  // Checks every array with binary data in `element` and below; reports the first bad one.
+  bool CheckBinaryHeaders(vtkXMLDataElement* element)
+  {
+    const char* format = element->GetAttribute("format");
+    if (format && (std::strcmp(format, "binary") == 0 || std::strcmp(format, "appended") == 0))
     {
-      if (dataEnd - pos < word)
+      const char* problem = this->BinaryHeaderProblem(element, format[0] == 'a');
+      if (problem)
       {
-        throw corrupted("has a header that runs past the end of the data");
+        const char* name = element->GetAttribute("Name");
+        vtkErrorMacro(<< "corrupted binary data: the array '" << (name ? name : "(unnamed)") << "' "
+                      << problem);
+        return false;
       }
-      const unsigned long long v =
-        word == 8 ? Load<std::uint64_t>(bytes + pos, swap) : Load<std::uint32_t>(bytes + pos, swap);
-      pos += word;
-      return v;
-    };
-    unsigned long long payload = 0;
-    if (compressed)
+    }
+    for (int i = 0; i < element->GetNumberOfNestedElements(); ++i)
     {
-      const unsigned long long blocks = next();
-      const unsigned long long blockSize = next();
-      const unsigned long long lastBlockSize = next();
-      if (lastBlockSize > blockSize || (blocks == 0 && lastBlockSize != 0) ||
-        blocks > (dataEnd - pos) / word)
+      if (!this->CheckBinaryHeaders(element->GetNestedElement(i)))
       {
-        throw corrupted("has an inconsistent compression header");
+        return false;
       }
-      for (unsigned long long b = 0; b < blocks; ++b)
+    }
+    return true;
+  }
+
+  // What is wrong with the header of `array`'s data; null when nothing is.
+  const char* BinaryHeaderProblem(vtkXMLDataElement* array, bool appended)
+  {
+    if (appended)
+    {
+      long long offset = 0;
+      if (this->AppendedDataPosition == 0 || !array->GetScalarAttribute("offset", offset))
       {
-        // Each size is bounded first, so that the sum cannot overflow.
-        const unsigned long long size = next();
-        if (size > dataEnd)
-        {
-          throw corrupted("has a block larger than the file");
-        }
-        payload += size;
+        return nullptr; // vtkXMLDataReader reports these itself
       }
+      if (offset < 0 || offset > this->FileSize - this->AppendedDataPosition)
+      {
+        return "starts outside the file";
+      }
+      this->DataStream = this->AppendedDataStream;
+      this->Stream->clear();
+      this->SeekG(this->AppendedDataPosition + offset);
     }
     else
     {
-      payload = next();
+      this->DataStream = this->InlineDataStream;
+      this->SeekInlineDataPosition(array);
     }
-    if (payload > dataEnd - pos)
+    const vtkTypeInt64 start = this->TellG();
+    // The most bytes the rest of the file can hold once decoded.
+    vtkTypeUInt64 left = start < this->FileSize ? this->FileSize - start : 0;
+    if (this->DataStream->IsA("vtkBase64InputStream"))
     {
-      throw corrupted("has more bytes than the data hold");
+      left = left / 4 * 3;
     }
+    const size_t word = this->HeaderType == 64 ? 8 : 4;
+    // Reads `count` header words (after a check that the file can hold them).
+    std::vector<vtkTypeUInt64> words;
+    const auto read = [&](vtkTypeUInt64 count)
+    {
+      if (count > left / word)
+      {
+        return false;
+      }
+      std::vector<unsigned char> bytes(count * word);
+      if (this->DataStream->Read(bytes.data(), bytes.size()) < bytes.size())
+      {
+        return false;
+      }
+      left -= bytes.size();
+      this->PerformByteSwap(bytes.data(), count, word);
+      words.resize(count);
+      for (size_t i = 0; i < count; ++i)
+      {
+        std::uint64_t w64 = 0;
+        std::uint32_t w32 = 0;
+        if (word == 8)
+        {
+          std::memcpy(&w64, &bytes[i * word], 8);
+        }
+        else
+        {
+          std::memcpy(&w32, &bytes[i * word], 4);
+        }
+        words[i] = word == 8 ? w64 : w32;
+      }
+      return true;
+    };
+    // The reader sets the parser's compressor only after the parse: the root element names it.
+    const char* compressor = this->RootElement->GetAttribute("compressor");
+    const bool compressed = compressor && *compressor;
+    this->DataStream->SetStream(this->Stream);
+    this->DataStream->StartReading();
+    const char* problem = nullptr;
+    if (!read(compressed ? 3 : 1))
+    {
+      problem = "has a header that runs past the end of the file";
+    }
+    else if (!compressed)
+    {
+      problem = words[0] > left ? "has more bytes than the rest of the file" : nullptr;
+    }
+    else
+    {
+      const vtkTypeUInt64 blocks = words[0];
+      const vtkTypeUInt64 blockSize = words[1];
+      const vtkTypeUInt64 lastBlockSize = words[2];
+      if (lastBlockSize > blockSize || (blocks == 0 && lastBlockSize != 0))
+      {
+        problem = "has an inconsistent compression header";
+      }
+      else if (!read(blocks))
+      {
+        problem = "has more blocks than the rest of the file holds";
+      }
+      for (size_t b = 0; !problem && b < words.size(); ++b)
+      {
+        // What is left shrinks by each block, so that the sum cannot overflow.
+        problem = words[b] > left ? "has blocks larger than the rest of the file" : nullptr;
+        left -= problem ? 0 : words[b];
+      }
+    }
+    this->DataStream->EndReading();
+    return problem;
   }
-}
+};
+vtkStandardNewMacro(SafeXMLDataParser);
 
-vtkSmartPointer<vtkPolyData> ReadVTP(const Context& ctx)
+// VTK's XML reader `Reader` with the parser above, whose errors become the reader's.
+template<class Reader>
+class SafeXMLReader : public Reader
+{
+public:
+  static SafeXMLReader* New()
+  {
+    auto* reader = new SafeXMLReader;
+    reader->InitializeObjectBase();
+    return reader;
+  }
+
+protected:
+  void CreateXMLParser() override
+  {
+    if (this->XMLParser)
+    {
+      this->DestroyXMLParser();
+    }
+    this->XMLParser = SafeXMLDataParser::New();
+    vtkNew<vtkCallbackCommand> forward;
+    forward->SetClientData(this);
+    forward->SetCallback([](vtkObject*, unsigned long event, void* reader, void* text)
+      { static_cast<vtkObject*>(reader)->InvokeEvent(event, text); });
+    this->XMLParser->AddObserver(vtkCommand::ErrorEvent, forward);
+  }
+};
+
+// Runs the safe XML reader `Reader`, whose output is an `Output`, on the file.
+template<class Reader, class Output>
+vtkSmartPointer<Output> ReadVTKXML(const Context& ctx, const char* kind)
 {
   CheckIsReadableFile(ctx.File);
-  CheckAppendedData(ctx.File);
-  vtkNew<vtkXMLPolyDataReader> reader;
+  vtkNew<SafeXMLReader<Reader>> reader;
   if (!reader->CanReadFile(ctx.File.c_str()))
   {
-    throw ReadError(Cat(ctx.File, ": not a VTK XML PolyData (.vtp) file"));
+    throw ReadError(Cat(ctx.File, ": not a ", kind, " file"));
   }
-  std::string errors;
+  std::string error;
   vtkNew<vtkCallbackCommand> collect;
   collect->SetCallback(CollectError);
-  collect->SetClientData(&errors);
+  collect->SetClientData(&error);
   reader->AddObserver(vtkCommand::ErrorEvent, collect);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collect);
   reader->SetContainerAlgorithm(ctx.Reader);
   reader->SetFileName(ctx.File.c_str());
   reader->Update();
-  if (!errors.empty() || reader->GetErrorCode() != 0)
+  if (!error.empty() || reader->GetErrorCode() != 0)
   {
-    throw ReadError(Cat(ctx.File, ": ", errors.empty() ? "vtkXMLPolyDataReader failed" : errors));
+    throw ReadError(Cat(ctx.File, ": ", error.empty() ? "the VTK XML reader failed" : error));
   }
   if (reader->GetAbortOutput())
   {
     throw ReadAborted{};
   }
-  vtkPolyData* read = reader->GetOutput();
+  // A copy: the reader's output is released with the reader.
+  auto read = vtkSmartPointer<Output>::New();
+  read->ShallowCopy(reader->GetOutput());
+  return read;
+}
+
+// The points, point data and field data of `read`, with the project's normals.
+vtkSmartPointer<vtkPolyData> PointsOf(vtkPointSet* read)
+{
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(read->GetPoints());
   pd->GetPointData()->ShallowCopy(read->GetPointData());
   pd->GetFieldData()->ShallowCopy(read->GetFieldData());
   NormalizeNormals(pd->GetPointData());
+  return pd;
+}
+
+// VTK's XML readers do not check that the cells use existing points.
+void CheckPointIds(const Context& ctx, vtkCellArray* cells, vtkIdType points, const char* what)
+{
+  double range[2] = { 0, 0 };
+  if (cells->GetNumberOfConnectivityIds() > 0)
+  {
+    cells->GetConnectivityArray()->GetRange(range, 0);
+  }
+  if (range[0] < 0 || range[1] >= static_cast<double>(points))
+  {
+    throw ReadError(Cat(ctx.File, ": the ", what, " use point ids from ", NumberText(range[0]),
+      " to ", NumberText(range[1]), ", outside [0, ", points, ")"));
+  }
+}
+
+vtkSmartPointer<vtkPolyData> ReadVTP(const Context& ctx)
+{
+  const vtkSmartPointer<vtkPolyData> read =
+    ReadVTKXML<vtkXMLPolyDataReader, vtkPolyData>(ctx, "VTK XML PolyData (.vtp)");
+  vtkSmartPointer<vtkPolyData> pd = PointsOf(read);
   if (ctx.Faces)
   {
-    // vtkXMLPolyDataReader does not check that the cells use existing points.
-    const vtkIdType n = pd->GetNumberOfPoints();
-    for (vtkCellArray* cells : { read->GetPolys(), read->GetStrips() })
-    {
-      double range[2] = { 0, 0 };
-      if (cells->GetNumberOfConnectivityIds() > 0)
-      {
-        cells->GetConnectivityArray()->GetRange(range, 0);
-      }
-      if (range[0] < 0 || range[1] >= static_cast<double>(n))
-      {
-        throw ReadError(Cat(ctx.File, ": the ", cells == read->GetPolys() ? "polygons" : "strips",
-          " use point ids from ", NumberText(range[0]), " to ", NumberText(range[1]),
-          ", outside [0, ", n, ")"));
-      }
-    }
+    CheckPointIds(ctx, read->GetPolys(), pd->GetNumberOfPoints(), "polygons");
+    CheckPointIds(ctx, read->GetStrips(), pd->GetNumberOfPoints(), "strips");
     if (read->GetNumberOfPolys() > 0)
     {
       pd->SetPolys(read->GetPolys());
@@ -2256,6 +2404,37 @@ vtkSmartPointer<vtkPolyData> ReadVTP(const Context& ctx)
     if (read->GetNumberOfStrips() > 0)
     {
       pd->SetStrips(read->GetStrips());
+    }
+  }
+  return pd;
+}
+
+// An unstructured grid's points; with faces, its triangles, quads and polygons become polygons
+// (other cells are no surface, as a .vtp's vertices and lines are not).
+vtkSmartPointer<vtkPolyData> ReadVTU(const Context& ctx)
+{
+  const vtkSmartPointer<vtkUnstructuredGrid> read =
+    ReadVTKXML<vtkXMLUnstructuredGridReader, vtkUnstructuredGrid>(
+      ctx, "VTK XML UnstructuredGrid (.vtu)");
+  vtkSmartPointer<vtkPolyData> pd = PointsOf(read);
+  if (ctx.Faces && read->GetNumberOfCells() > 0)
+  {
+    CheckPointIds(ctx, read->GetCells(), pd->GetNumberOfPoints(), "cells");
+    vtkNew<vtkCellArray> polys;
+    for (vtkIdType c = 0; c < read->GetNumberOfCells(); ++c)
+    {
+      const int type = read->GetCellType(c);
+      if (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON)
+      {
+        vtkIdType n = 0;
+        const vtkIdType* ids = nullptr;
+        read->GetCellPoints(c, n, ids);
+        polys->InsertNextCell(n, ids);
+      }
+    }
+    if (polys->GetNumberOfCells() > 0)
+    {
+      pd->SetPolys(polys);
     }
   }
   return pd;
@@ -2338,6 +2517,8 @@ vtkSmartPointer<vtkPolyData> ReadByFormat(const Context& ctx, Format format)
       return ReadPCD(ctx);
     case Format::VTP:
       return ReadVTP(ctx);
+    case Format::VTU:
+      return ReadVTU(ctx);
     case Format::OFF:
       return ReadOFF(ctx);
     case Format::OBJ:

@@ -472,8 +472,11 @@ void WriteVTP(
   writer->SetContainerAlgorithm(self);
   writer->SetInputData(cloud);
   writer->SetFileName(path.c_str());
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
+  // Inline binary (base64) data, not VTK's default of raw appended data: VTK 9.2's XML readers
+  // fail on raw or base64 appended data with expat 2.6's reparse deferral (Debian 12 since
+  // libexpat1 2.5.0-1+deb12u2; see vtkPointCloudReader.cxx), ParaView 5.11's among them, while
+  // inline data read with every expat and every VTK.
+  writer->SetDataModeToBinary();
   // zlib's fastest level: for the 494k points of a consolidation 0.4 s less CPU than VTK's
   // default (5), for a file 0.2 % larger (the coordinates' mantissas hardly compress).
   writer->SetCompressionLevel(1);

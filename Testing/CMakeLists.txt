@@ -14,7 +14,9 @@ if (PCC_USE_PARAVIEW)
   find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
   add_test(NAME TestPluginProxies
     COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginProxies.py"
-            $<TARGET_FILE:PointCloudConsolidationPlugin> "${PROJECT_SOURCE_DIR}/Plugin")
+            $<TARGET_FILE:PointCloudConsolidationPlugin> "${PROJECT_SOURCE_DIR}/Plugin"
+            "${CMAKE_CURRENT_BINARY_DIR}/plugin-proxies")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/plugin-proxies")
   # ParaView only logs a bad XML element (e.g. an unknown domain) and carries on: fail on any error line.
   set_tests_properties(TestPluginProxies PROPERTIES
     ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;PYTHONPATH=${pcc_pythonpath}"

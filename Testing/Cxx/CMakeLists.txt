@@ -42,3 +42,17 @@ foreach (test IN LISTS pcc_tests)
     TIMEOUT ${timeout})
 endforeach ()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output")
+# TestPointCloudIO compares with VTK's own XML readers and writers.
+target_link_libraries(TestPointCloudIO PRIVATE VTK::IOXML)
+
+# The VTK XML tests again, with expat's reparse deferral turned off by a preloaded shim: so the
+# reader is checked against the expat of every Debian 12 (see ExpatWithoutReparseDeferral.c). Not
+# under the sanitizers, whose runtime must be the first library loaded.
+if (NOT PCC_ENABLE_SANITIZERS)
+  add_library(pcc_expat_without_deferral MODULE ExpatWithoutReparseDeferral.c)
+  target_link_libraries(pcc_expat_without_deferral PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME PointCloudIO.WithoutReparseDeferral
+    COMMAND TestPointCloudIO "--gtest_filter=PointCloudIO.*Vtp*:PointCloudIO.*Vtu*:PointCloudIO.VtksOwn*")
+  set_tests_properties(PointCloudIO.WithoutReparseDeferral PROPERTIES TIMEOUT 120
+    ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:pcc_expat_without_deferral>;PCC_EXPAT_WITHOUT_DEFERRAL=1")
+endif ()

@@ -22,13 +22,19 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridWriter.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -151,7 +157,9 @@ ReadResult Read(const std::string& path, bool faces = false)
   return result;
 }
 
-// A successful read: no error, `n` points, one vertex cell each and no other cell.
+// A successful read: no error, `n` points, one vertex cell each and no other cell. A failed
+// assertion ends only this helper: callers wrap it in ASSERT_NO_FATAL_FAILURE, so that a failed
+// read ends the test instead of crashing it on the empty output.
 void ExpectCloud(const ReadResult& r, vtkIdType n)
 {
   ASSERT_TRUE(r.Errors.empty()) << r.Errors.front();
@@ -344,7 +352,7 @@ TEST(PointCloudIO, PlyRoundTripKeepsPositionsNormalsScalarsAndColours)
   EXPECT_TRUE(w.Warnings.empty());
 
   const ReadResult r = Read(path);
-  ExpectCloud(r, n);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, n));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_FLOAT);
   ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData());
   vtkPointData* pd = r.Cloud->GetPointData();
@@ -378,7 +386,7 @@ TEST(PointCloudIO, PlyWriterSkipsArraysWhosePropertyNamesClash)
   ASSERT_EQ(w.Warnings.size(), 1u);
   EXPECT_NE(w.Warnings[0].find("not written: x"), std::string::npos) << w.Warnings[0];
   const ReadResult r = Read(path);
-  ExpectCloud(r, 20);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 20));
   ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData());
 }
 
@@ -402,7 +410,7 @@ TEST(PointCloudIO, PlyRoundTripOfDoublePointsIsExact)
     header.find("property double x\nproperty double y\nproperty double z\n"), std::string::npos)
     << header;
   const ReadResult r = Read(path);
-  ExpectCloud(r, 50);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 50));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_DOUBLE);
   EXPECT_EQ(r.Cloud->GetPoint(0)[0], 2000000.654321);
   ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData());
@@ -418,7 +426,7 @@ TEST(PointCloudIO, PlyWritesFloatPointsAsFloat)
     header.find("property float x\nproperty float y\nproperty float z\n"), std::string::npos)
     << header;
   const ReadResult r = Read(path);
-  ExpectCloud(r, 50);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 50));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_FLOAT);
   ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData());
 }
@@ -443,7 +451,7 @@ TEST(PointCloudIO, WriterSkipsArraysShorterThanThePoints)
     EXPECT_NE(w.Warnings[0].find(path), std::string::npos) << w.Warnings[0];
     EXPECT_NE(w.Warnings[0].find("ShortOne"), std::string::npos) << w.Warnings[0];
     const ReadResult r = Read(path);
-    ExpectCloud(r, 20);
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 20));
     ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData(), true);
     ExpectSameArray(cloud->GetPointData()->GetNormals(), r.Cloud->GetPointData()->GetNormals());
     EXPECT_EQ(r.Cloud->GetPointData()->GetAbstractArray("ShortOne"), nullptr) << ext;
@@ -473,7 +481,7 @@ TEST(PointCloudIO, WriterSkipsNormalsShorterThanThePoints)
     ASSERT_EQ(w.Warnings.size(), 1u) << ext;
     EXPECT_NE(w.Warnings[0].find("Normals"), std::string::npos) << w.Warnings[0];
     const ReadResult r = Read(path);
-    ExpectCloud(r, 20);
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 20));
     ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData(), true);
     EXPECT_EQ(r.Cloud->GetPointData()->GetNormals(), nullptr) << ext;
     EXPECT_EQ(r.Cloud->GetPointData()->GetAbstractArray("Normals"), nullptr) << ext;
@@ -493,7 +501,7 @@ TEST(PointCloudIO, XyzRoundTripWithAndWithoutNormals)
     const std::string path = OutputPath("roundtrip.xyz");
     ASSERT_EQ(Write(cloud, path).Status, 1);
     ReadResult r = Read(path);
-    ExpectCloud(r, 500);
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 500));
     // The text keeps 9 digits for float, 17 for double: the same binary values come back.
     ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData(), !doublePoints);
     ExpectSameArray(cloud->GetPointData()->GetNormals(), r.Cloud->GetPointData()->GetNormals());
@@ -502,7 +510,7 @@ TEST(PointCloudIO, XyzRoundTripWithAndWithoutNormals)
     cloud->GetPointData()->Initialize();
     ASSERT_EQ(Write(cloud, path).Status, 1);
     r = Read(path);
-    ExpectCloud(r, 500);
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 500));
     ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData(), !doublePoints);
     EXPECT_EQ(r.Cloud->GetPointData()->GetNormals(), nullptr);
     EXPECT_EQ(r.Cloud->GetPointData()->GetNumberOfArrays(), 0);
@@ -521,7 +529,7 @@ TEST(PointCloudIO, VtpRoundTripKeepsEveryArray)
   ASSERT_EQ(Write(cloud, path).Status, 1);
   EXPECT_FALSE(Exists(path + ".tmp"));
   const ReadResult r = Read(path);
-  ExpectCloud(r, 300);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 300));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_DOUBLE);
   ExpectSameArray(cloud->GetPoints()->GetData(), r.Cloud->GetPoints()->GetData());
   ExpectSameArray(cloud->GetPointData()->GetNormals(), r.Cloud->GetPointData()->GetNormals());
@@ -547,9 +555,197 @@ TEST(PointCloudIO, VtpNormalsOfAnotherNameOrTypeBecomeFloatNormals)
   const std::string path = OutputPath("normals.vtp");
   ASSERT_EQ(Write(pd, path).Status, 1);
   const ReadResult r = Read(path);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   ExpectNormals(r.Cloud, { { 0, 0, 1 }, { 0, 1, 0 } });
   EXPECT_EQ(r.Cloud->GetPointData()->GetArray("N"), nullptr);
+}
+
+namespace
+{
+// VTK's own writer, in one of its data modes, with a compressor (vtkXMLWriterBase::NONE, ZLIB,
+// LZ4, LZMA) and 32- or 64-bit headers; small blocks, so that arrays span several.
+enum class VtkDataMode
+{
+  AppendedRaw,
+  AppendedBase64,
+  InlineBinary,
+  Ascii
+};
+
+template<class Writer>
+std::string WriteWithVtk(
+  vtkDataObject* data, const std::string& name, VtkDataMode mode, int compressor, bool header64)
+{
+  const std::string path = OutputPath(name);
+  vtkNew<Writer> writer;
+  writer->SetInputData(data);
+  writer->SetFileName(path.c_str());
+  writer->SetCompressorType(compressor);
+  writer->SetBlockSize(1024);
+  header64 ? writer->SetHeaderTypeToUInt64() : writer->SetHeaderTypeToUInt32();
+  switch (mode)
+  {
+    case VtkDataMode::AppendedRaw:
+      writer->SetDataModeToAppended();
+      writer->EncodeAppendedDataOff();
+      break;
+    case VtkDataMode::AppendedBase64:
+      writer->SetDataModeToAppended();
+      writer->EncodeAppendedDataOn();
+      break;
+    case VtkDataMode::InlineBinary:
+      writer->SetDataModeToBinary();
+      break;
+    case VtkDataMode::Ascii:
+      writer->SetDataModeToAscii();
+      break;
+  }
+  EXPECT_EQ(writer->Write(), 1) << path;
+  return path;
+}
+
+std::string FileText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The cloud `read` holds every array of MakeCloud's `cloud`, the same to the bit.
+void ExpectSameCloud(vtkPolyData* cloud, vtkPolyData* read)
+{
+  ReadResult result;
+  result.Cloud = read;
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(result, cloud->GetNumberOfPoints()));
+  EXPECT_EQ(read->GetPoints()->GetDataType(), cloud->GetPoints()->GetDataType());
+  ExpectSameArray(cloud->GetPoints()->GetData(), read->GetPoints()->GetData());
+  ExpectSameArray(cloud->GetPointData()->GetNormals(), read->GetPointData()->GetNormals());
+  for (const char* name : { "Curvature", "Label", "Alive", "Distance", "RGB", "Velocity" })
+  {
+    ExpectSameArray(cloud->GetPointData()->GetArray(name), read->GetPointData()->GetArray(name));
+  }
+}
+} // namespace
+
+// Every way VTK writes a .vtp reads back the same, with any expat: raw appended data is what
+// ParaView writes, and what VTK 9.2's own reader fails on with expat's reparse deferral (the
+// WithoutReparseDeferral run repeats these tests as an older expat parses).
+TEST(PointCloudIO, ReadsVtpOfEveryDataModeAndCompressor)
+{
+  auto cloud = MakeCloud(3000, true);
+  const std::pair<VtkDataMode, const char*> modes[] = { { VtkDataMode::AppendedRaw, "raw" },
+    { VtkDataMode::AppendedBase64, "base64" }, { VtkDataMode::InlineBinary, "binary" },
+    { VtkDataMode::Ascii, "ascii" } };
+  const std::pair<int, const char*> compressors[] = { { vtkXMLWriterBase::NONE, "none" },
+    { vtkXMLWriterBase::ZLIB, "zlib" }, { vtkXMLWriterBase::LZ4, "lz4" },
+    { vtkXMLWriterBase::LZMA, "lzma" } };
+  for (const auto& [mode, modeName] : modes)
+  {
+    for (const auto& [compressor, compressorName] : compressors)
+    {
+      for (const bool header64 : { false, true })
+      {
+        const std::string name = std::string("mode_") + modeName + "_" + compressorName +
+          (header64 ? "_64" : "_32") + ".vtp";
+        SCOPED_TRACE(name);
+        const std::string path =
+          WriteWithVtk<vtkXMLPolyDataWriter>(cloud, name, mode, compressor, header64);
+        const std::string text = FileText(path);
+        EXPECT_EQ(text.find("<AppendedData encoding=\"raw\"") != std::string::npos,
+          mode == VtkDataMode::AppendedRaw);
+        EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos,
+          compressor == vtkXMLWriterBase::ZLIB);
+        ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, Read(path).Cloud));
+      }
+    }
+  }
+}
+
+// What this project writes, VTK's own reader reads, whatever the expat: inline binary data.
+TEST(PointCloudIO, WrittenVtpIsReadByVtksOwnReader)
+{
+  auto cloud = MakeCloud(3000, false);
+  const std::string path = OutputPath("for_vtk.vtp");
+  ASSERT_EQ(Write(cloud, path).Status, 1);
+  const std::string text = FileText(path);
+  EXPECT_EQ(text.find("<AppendedData"), std::string::npos);
+  EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+  EXPECT_NE(text.find("vtkZLibDataCompressor"), std::string::npos);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  Messages messages;
+  messages.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_TRUE(messages.Errors.empty()) << messages.AllErrors();
+  vtkNew<vtkPolyData> read;
+  read->ShallowCopy(reader->GetOutput());
+  // VTK's reader keeps the vertex cells, as written.
+  read->SetVerts(nullptr);
+  vtkPointCloudUtilities::GenerateVertexCells(read);
+  ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, read));
+}
+
+// Run only under the expat shim: with reparse deferral off, even VTK 9.2's own reader reads raw
+// appended data, which shows that the shim took effect.
+TEST(PointCloudIO, VtksOwnReaderReadsAppendedDataWithoutReparseDeferral)
+{
+  if (!std::getenv("PCC_EXPAT_WITHOUT_DEFERRAL"))
+  {
+    GTEST_SKIP() << "only in the run under the expat shim (PointCloudIO.WithoutReparseDeferral)";
+  }
+  auto cloud = MakeCloud(3000, false);
+  const std::string path = WriteWithVtk<vtkXMLPolyDataWriter>(
+    cloud, "vtk_raw.vtp", VtkDataMode::AppendedRaw, vtkXMLWriterBase::ZLIB, false);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  Messages messages;
+  messages.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_TRUE(messages.Errors.empty()) << messages.AllErrors();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 3000);
+}
+
+// A .vtu gives its points and point data; with faces, its triangles, quads and polygons.
+TEST(PointCloudIO, ReadsVtuPointsAndSurfaceCells)
+{
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  for (const auto& p :
+    { std::array<double, 3>{ 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0.5, 0.5, 1 } })
+  {
+    points->InsertNextPoint(p.data());
+  }
+  grid->SetPoints(points);
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("N");
+  normals->SetNumberOfComponents(3);
+  for (int i = 0; i < 5; ++i)
+  {
+    normals->InsertNextTuple3(0, 0, i % 2 ? 1 : -1);
+  }
+  grid->GetPointData()->SetNormals(normals);
+  const vtkIdType triangle[] = { 0, 1, 4 };
+  const vtkIdType quad[] = { 0, 1, 2, 3 };
+  const vtkIdType tetra[] = { 0, 1, 2, 4 };
+  const vtkIdType vertex[] = { 4 };
+  grid->InsertNextCell(VTK_TRIANGLE, 3, triangle);
+  grid->InsertNextCell(VTK_TETRA, 4, tetra);
+  grid->InsertNextCell(VTK_QUAD, 4, quad);
+  grid->InsertNextCell(VTK_VERTEX, 1, vertex);
+  const std::string path = WriteWithVtk<vtkXMLUnstructuredGridWriter>(
+    grid, "grid.vtu", VtkDataMode::AppendedRaw, vtkXMLWriterBase::ZLIB, false);
+  const ReadResult cloud = Read(path);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(cloud, 5));
+  ExpectPoints(
+    cloud.Cloud, { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0.5, 0.5, 1 } });
+  ExpectNormals(
+    cloud.Cloud, { { 0, 0, -1 }, { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, 1 }, { 0, 0, -1 } });
+  ASSERT_NO_FATAL_FAILURE(ExpectMesh(Read(path, true), 5, { { 0, 1, 4 }, { 0, 1, 2, 3 } }));
+  // A cell using a point the file does not hold.
+  const vtkIdType outside[] = { 0, 1, 9 };
+  grid->InsertNextCell(VTK_TRIANGLE, 3, outside);
+  const std::string bad = WriteWithVtk<vtkXMLUnstructuredGridWriter>(
+    grid, "grid_bad_id.vtu", VtkDataMode::AppendedRaw, vtkXMLWriterBase::ZLIB, false);
+  ExpectFailure(Read(bad, true), { bad, "cells", "9", "[0, 5)" });
 }
 
 //------------------------------------------------------------------------------------------------
@@ -569,7 +765,7 @@ TEST(PointCloudIO, ReadsAsciiPly)
     "7 8 9 1 0 0 9 8 7 9 1 4\r\n"
     "3 0 1 2\r\n");
   const ReadResult r = Read(path);
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_DOUBLE);
   ExpectPoints(r.Cloud, { { 0.1, -2.5, 1000 }, { 4, 5.25, -6 }, { 7, 8, 9 } });
   ExpectNormals(r.Cloud, { { 0, 0, 1 }, { 0, 1, 0 }, { 1, 0, 0 } });
@@ -598,7 +794,7 @@ TEST(PointCloudIO, AsciiPlyIntegersMustFitTheirType)
   const std::string good = WriteFile(
     "int_range_good.ply", header + "0 0 0 255 2147483647 255 0 1\n1 0 0 0 -2147483648 0 255 254\n");
   const ReadResult r = Read(good);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   EXPECT_EQ(r.Cloud->GetPointData()->GetArray("s")->GetComponent(0, 0), 255);
   EXPECT_EQ(r.Cloud->GetPointData()->GetArray("t")->GetComponent(1, 0), -2147483648.0);
   EXPECT_EQ(r.Cloud->GetPointData()->GetArray("RGB")->GetComponent(1, 2), 254);
@@ -640,7 +836,7 @@ TEST(PointCloudIO, ReadsNumberedPlyPropertiesAsOneArrayOnlyWhenTheyMatch)
     "0 0 0 1 2 3 4 5 6 7\n"
     "1 1 1 8 9 10 11 12 13 14\n");
   const ReadResult r = Read(path);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   vtkPointData* pd = r.Cloud->GetPointData();
   vtkDataArray* v = pd->GetArray("v");
   ASSERT_NE(v, nullptr);
@@ -679,7 +875,7 @@ TEST(PointCloudIO, ReadsBigEndianBinaryPlyWithFaces)
     "element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
       b.Data);
   const ReadResult r = Read(path);
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_FLOAT);
   ExpectPoints(r.Cloud, { { 1.5, -2, 3.25 }, { 0.1f, 0.2f, 0.3f }, { -1e6, 7, 0 } });
   ExpectNormals(r.Cloud, { { 0, 0, -1 }, { 0, 0, -1 }, { 0, 0, -1 } });
@@ -710,7 +906,7 @@ TEST(PointCloudIO, ReadsBinaryPlyWhoseVerticesFollowAListElement)
     "property float x\nproperty float y\nproperty float z\nend_header\n" +
       b.Data);
   const ReadResult r = Read(path);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   ExpectPoints(r.Cloud, { { 1, 2, 3 }, { 4, 5, 6 } });
   EXPECT_EQ(r.Cloud->GetPointData()->GetNumberOfArrays(), 0);
 }
@@ -727,7 +923,7 @@ TEST(PointCloudIO, ReadsXyzWithCommentsCommasAndBlankLines)
     "  # indented comment\n"
     "1e-3 2E2 -0 1 0 0\n");
   const ReadResult r = Read(path);
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   ExpectPoints(r.Cloud, { { 1, 2, 3 }, { -1.5, 2.5, -3.5 }, { 1e-3, 200, 0 } });
   ExpectNormals(r.Cloud, { { 0, 0, 1 }, { 0, 1, 0 }, { 1, 0, 0 } });
 }
@@ -735,23 +931,23 @@ TEST(PointCloudIO, ReadsXyzWithCommentsCommasAndBlankLines)
 TEST(PointCloudIO, ReadsCsvWithHeaderAndTxt)
 {
   ReadResult r = Read(WriteFile("cloud.csv", "x,y,z\n0.25,0.5,0.75\n1,2,3\n"));
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   ExpectPoints(r.Cloud, { { 0.25, 0.5, 0.75 }, { 1, 2, 3 } });
   EXPECT_EQ(r.Cloud->GetPointData()->GetNormals(), nullptr);
 
   r = Read(WriteFile("cloud.txt", "10 20 30\n40 50 60\n70 80 90\n"));
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   ExpectPoints(r.Cloud, { { 10, 20, 30 }, { 40, 50, 60 }, { 70, 80, 90 } });
 }
 
 TEST(PointCloudIO, ReadsPtsWithCountLine)
 {
   ReadResult r = Read(WriteFile("cloud.pts", "3\n1 1 1\n2 2 2\n3 3 3.5\n"));
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   ExpectPoints(r.Cloud, { { 1, 1, 1 }, { 2, 2, 2 }, { 3, 3, 3.5 } });
   // Without the count line too.
   r = Read(WriteFile("nocount.pts", "1 1 1\n2 2 2\n"));
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   // A count that disagrees with the data is an error (a truncated file, most likely).
   const std::string bad = WriteFile("badcount.pts", "5\n1 1 1\n2 2 2\n");
   ExpectFailure(Read(bad), { bad, "line 1", "5" });
@@ -775,7 +971,7 @@ TEST(PointCloudIO, ReadsAsciiPcdWithColourBetweenCoordinates)
     "-4.5 5 " +
       std::string(floatText) + " 6.25 0 1 0 0.25\n");
   const ReadResult r = Read(path);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   ExpectPoints(r.Cloud, { { 1, 2, 3 }, { -4.5, 5, 6.25 } });
   ExpectNormals(r.Cloud, { { 0, 0, 1 }, { 1, 0, 0 } });
   vtkDataArray* rgb = r.Cloud->GetPointData()->GetArray("RGB");
@@ -805,7 +1001,7 @@ TEST(PointCloudIO, ReadsBinaryPcdWithIntensityBetweenCoordinates)
     "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary\n" +
       b.Data);
   const ReadResult r = Read(path);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   EXPECT_EQ(r.Cloud->GetPoints()->GetDataType(), VTK_DOUBLE);
   ExpectPoints(r.Cloud, { { 0.125, -7, 1e-5 }, { 3, 4, 5 } });
   ExpectNormals(r.Cloud, { { 0, 1, 0 }, { 0, 1, 0 } });
@@ -816,11 +1012,11 @@ TEST(PointCloudIO, ReadsOffVertices)
 {
   ReadResult r = Read(WriteFile("cube.off",
     "OFF\n# a unit square\n4 2 0\n0 0 0\n1 0 0\n1 1 0 # corner\n0 1 0.5\n3 0 1 2\n3 0 2 3\n"));
-  ExpectCloud(r, 4);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 4));
   ExpectPoints(r.Cloud, { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0.5 } });
   // Counts on the keyword line, normals and colours per vertex.
   r = Read(WriteFile("normals.off", "NCOFF 2 0 0\n1 2 3 0 0 1 255 0 0 255\n4 5 6 1 0 0 0 255 0\n"));
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   ExpectPoints(r.Cloud, { { 1, 2, 3 }, { 4, 5, 6 } });
   ExpectNormals(r.Cloud, { { 0, 0, 1 }, { 1, 0, 0 } });
 }
@@ -830,7 +1026,7 @@ TEST(PointCloudIO, ReadsObjVertices)
   const ReadResult r = Read(WriteFile("mesh.obj",
     "# obj\nmtllib x.mtl\no thing\nv 1 2 3\nv 4.5 5.5 6.5 1.0\nvn 0 0 1\nvt 0.5 0.5\n"
     "v -1 -2 -3 0.5 0.5 0.5\nusemtl m\nf 1//1 2//1 3//1\n"));
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   ExpectPoints(r.Cloud, { { 1, 2, 3 }, { 4.5, 5.5, 6.5 }, { -1, -2, -3 } });
   EXPECT_EQ(r.Cloud->GetPointData()->GetNumberOfArrays(), 0);
 }
@@ -938,12 +1134,12 @@ TEST(PointCloudIO, ReadsAsciiPlyFaces)
   {
     const std::string path =
       WriteFile(facesFirst ? "tetra_faces_first.ply" : "tetra.ply", AsciiTetraPly(facesFirst));
-    ExpectMesh(Read(path, true), 4, TetraFaces);
+    ASSERT_NO_FATAL_FAILURE(ExpectMesh(Read(path, true), 4, TetraFaces));
     ReadResult r = Read(path, true);
     ExpectPoints(r.Cloud, TetraPoints);
     // Without ReadFaces: the same file is the usual point cloud.
     r = Read(path);
-    ExpectCloud(r, 4);
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 4));
     ExpectPoints(r.Cloud, TetraPoints);
   }
 }
@@ -972,10 +1168,10 @@ TEST(PointCloudIO, ReadsBinaryPlyFacesOfEveryListType)
     SCOPED_TRACE(c.Name);
     const std::string path = WriteFile(c.Name, c.Contents);
     ReadResult r = Read(path, true);
-    ExpectMesh(r, 4, TetraFaces);
+    ASSERT_NO_FATAL_FAILURE(ExpectMesh(r, 4, TetraFaces));
     ExpectPoints(r.Cloud, TetraPoints);
     r = Read(path);
-    ExpectCloud(r, 4);
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 4));
     ExpectPoints(r.Cloud, TetraPoints);
   }
 }
@@ -986,17 +1182,17 @@ TEST(PointCloudIO, ReadsPlyPolygonsOfAnySizeAndPlyWithoutFacesAsACloud)
   const std::string mixed = WriteFile("mixed.ply",
     BinaryTetraPly<std::uint8_t, std::int32_t>(
       "uchar", "int", false, false, "vertex_indices", { { 0, 1, 3, 2 }, { 1, 2, 3 } }));
-  ExpectMesh(Read(mixed, true), 4, { { 0, 1, 3, 2 }, { 1, 2, 3 } });
+  ASSERT_NO_FATAL_FAILURE(ExpectMesh(Read(mixed, true), 4, { { 0, 1, 3, 2 }, { 1, 2, 3 } }));
   // No face element, or an empty one: the point cloud with vertex cells.
   const std::string noFaces = WriteFile("no_faces.ply",
     "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
     "property float z\nend_header\n1 2 3\n4 5 6\n");
-  ExpectCloud(Read(noFaces, true), 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(noFaces, true), 2));
   const std::string emptyFaces = WriteFile("empty_faces.ply",
     "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
     "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n"
     "1 2 3\n4 5 6\n");
-  ExpectCloud(Read(emptyFaces, true), 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(emptyFaces, true), 2));
 }
 
 TEST(PointCloudIO, TruncatedAsciiPlyFacesAreAnError)
@@ -1076,7 +1272,8 @@ TEST(PointCloudIO, BadPlyFacesAreErrorsNamingTheFace)
     "property float z\nelement face 1\nproperty list uchar int corners\nend_header\n"
     "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   ExpectFailure(Read(noList, true), { noList, "line 7", "vertex_indices" });
-  ExpectCloud(Read(noList), 3); // without ReadFaces the face element is not looked at
+  // Without ReadFaces the face element is not looked at.
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(noList), 3));
   const std::string floatList = WriteFile("tetra_float_list.ply",
     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
     "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n"
@@ -1088,13 +1285,14 @@ TEST(PointCloudIO, ReadsOffFaces)
 {
   const std::string path = WriteFile("cube_faces.off", CubeOff);
   ReadResult r = Read(path, true);
-  ExpectMesh(r, 8, CubeFaces);
+  ASSERT_NO_FATAL_FAILURE(ExpectMesh(r, 8, CubeFaces));
   ExpectPoints(r.Cloud,
     { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 },
       { 0, 1, 1 } });
-  ExpectCloud(Read(path), 8);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(path), 8));
   // A face count of 0: the point cloud.
-  ExpectCloud(Read(WriteFile("no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), true), 3);
+  ASSERT_NO_FATAL_FAILURE(
+    ExpectCloud(Read(WriteFile("no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), true), 3));
 }
 
 TEST(PointCloudIO, BadOffFacesAreErrorsNamingTheFace)
@@ -1114,13 +1312,13 @@ TEST(PointCloudIO, BadOffFacesAreErrorsNamingTheFace)
   ExpectFailure(Read(extra, true), { extra, "line 11", "face 0", "2 values after" });
   const std::string noCount = WriteFile("no_face_count.off", "OFF\n3\n0 0 0\n1 0 0\n0 1 0\n");
   ExpectFailure(Read(noCount, true), { noCount, "line 2", "face count" });
-  ExpectCloud(Read(noCount), 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(noCount), 3));
   // A mesh cannot drop a vertex: its faces would point at the wrong ones.
   const std::string nan =
     WriteFile("nan_mesh.off", "OFF\n4 2 0\n0 0 0\nnan 0 0\n1 1 0\n0 1 inf\n3 0 1 2\n3 0 2 3\n");
   ExpectFailure(Read(nan, true), { nan, "mesh has 2 non-finite vertices" });
   const ReadResult r = Read(nan);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   EXPECT_EQ(r.Dropped, 2);
 }
 
@@ -1128,11 +1326,12 @@ TEST(PointCloudIO, ReadsObjFacesOfEveryForm)
 {
   const std::string path = WriteFile("forms.obj", FormsObj);
   ReadResult r = Read(path, true);
-  ExpectMesh(r, 5, FormsFaces);
+  ASSERT_NO_FATAL_FAILURE(ExpectMesh(r, 5, FormsFaces));
   ExpectPoints(r.Cloud, { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 } });
-  ExpectCloud(Read(path), 5);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(path), 5));
   // Only v lines: the point cloud.
-  ExpectCloud(Read(WriteFile("no_faces.obj", "v 0 0 0\nv 1 0 0\n"), true), 2);
+  ASSERT_NO_FATAL_FAILURE(
+    ExpectCloud(Read(WriteFile("no_faces.obj", "v 0 0 0\nv 1 0 0\n"), true), 2));
 }
 
 TEST(PointCloudIO, BadObjFacesAreErrorsNamingTheFace)
@@ -1208,7 +1407,7 @@ TEST(PointCloudIO, ReadsVtpPolygonsAndStrips)
   r.Cloud->GetStrips()->GetCellAtId(0, ids);
   ASSERT_EQ(ids->GetNumberOfIds(), 4);
   EXPECT_EQ(ids->GetId(2), 4);
-  ExpectCloud(Read(path), 5);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(path), 5));
   // Strips alone make a mesh too.
   std::string stripsOnly = withPolys("");
   stripsOnly.erase(
@@ -1227,7 +1426,7 @@ TEST(PointCloudIO, ReadsVtpPolygonsAndStrips)
 TEST(PointCloudIO, ReadFacesOnAPointCloudFormatGivesTheCloud)
 {
   const ReadResult r = Read(WriteFile("faces.xyz", "1 2 3\nnan 0 0\n4 5 6\n"), true);
-  ExpectCloud(r, 2);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 2));
   EXPECT_EQ(r.Dropped, 1); // no faces: non-finite points are dropped as usual
 }
 
@@ -1238,8 +1437,8 @@ TEST(PointCloudIO, ExtensionsAreCaseInsensitive)
   EXPECT_EQ(vtkPointCloudReader::CanReadFile("b.stl"), 0);
   EXPECT_EQ(vtkPointCloudReader::CanReadFile("noextension"), 0);
   EXPECT_EQ(vtkPointCloudReader::CanReadFile(nullptr), 0);
-  EXPECT_STREQ(
-    vtkPointCloudReader::GetSupportedExtensions(), ".ply .xyz .txt .pts .csv .pcd .vtp .off .obj");
+  EXPECT_STREQ(vtkPointCloudReader::GetSupportedExtensions(),
+    ".ply .xyz .txt .pts .csv .pcd .vtp .vtu .off .obj");
   EXPECT_EQ(vtkPointCloudWriter::CanWriteFile("c.XYZ"), 1);
   EXPECT_EQ(vtkPointCloudWriter::CanWriteFile("c.pcd"), 0);
   EXPECT_STREQ(vtkPointCloudWriter::GetSupportedExtensions(), ".ply .xyz .vtp");
@@ -1296,38 +1495,129 @@ TEST(PointCloudIO, TruncatedVtpIsAnError)
   }
 }
 
-// vtkXMLDataParser reads wherever the block headers of appended data point: corrupted headers
-// must be an error, not a crash.
+namespace
+{
+// Base64 (RFC 4648), for the tests that corrupt encoded VTP data.
+constexpr char Base64Alphabet[] =
+  "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string EncodeBase64(const std::string& bytes)
+{
+  std::string text;
+  for (size_t i = 0; i < bytes.size(); i += 3)
+  {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    std::uint32_t group = 0;
+    for (size_t k = 0; k < 3; ++k)
+    {
+      group = group << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    }
+    for (size_t k = 0; k < 4; ++k)
+    {
+      text += k <= n ? Base64Alphabet[(group >> (18 - 6 * k)) & 63] : '=';
+    }
+  }
+  return text;
+}
+
+std::string DecodeBase64(const std::string& text)
+{
+  std::string bytes;
+  for (size_t i = 0; i + 4 <= text.size(); i += 4)
+  {
+    std::uint32_t group = 0;
+    size_t n = 3;
+    for (size_t k = 0; k < 4; ++k)
+    {
+      const char* at = std::strchr(Base64Alphabet, text[i + k]);
+      n -= text[i + k] == '=' ? 1 : 0;
+      group = group << 6 |
+        (text[i + k] == '=' || !at ? 0u : static_cast<std::uint32_t>(at - Base64Alphabet));
+    }
+    for (size_t k = 0; k < n; ++k)
+    {
+      bytes += static_cast<char>((group >> (16 - 8 * k)) & 255);
+    }
+  }
+  return bytes;
+}
+
+// `file` with word `word` of the compression header at byte `at` set to `value` (32-bit words,
+// little endian, as written here). With `base64`, the header is the base64 unit that starts at
+// `at`: three words, then one per block.
+std::string CorruptHeader(
+  std::string file, size_t at, bool base64, size_t word, std::uint32_t value)
+{
+  if (!base64)
+  {
+    std::memcpy(&file[at + 4 * word], &value, 4);
+    return file;
+  }
+  std::uint32_t blocks = 0;
+  std::memcpy(&blocks, DecodeBase64(file.substr(at, 16)).data(), 4);
+  const size_t chars = 4 * (((3 + blocks) * 4 + 2) / 3);
+  std::string header = DecodeBase64(file.substr(at, chars));
+  std::memcpy(&header[4 * word], &value, 4);
+  file.replace(at, chars, EncodeBase64(header));
+  return file;
+}
+} // namespace
+
+// vtkXMLDataParser allocates and reads whatever the block headers of binary data say: corrupted
+// headers must be an error, not a crash, in each encoding (raw appended as ParaView writes,
+// base64 appended, and inline binary as this project writes).
 TEST(PointCloudIO, VtpWithCorruptedBlockHeadersIsAnError)
 {
-  auto cloud = MakeCloud(300, false);
-  const std::string good = OutputPath("to_corrupt.vtp");
-  ASSERT_EQ(Write(cloud, good).Status, 1);
-  std::ifstream in(good, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_NE(bytes.find("header_type=\"UInt32\""), std::string::npos);
-  ASSERT_NE(bytes.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
-  // The second array's header (its offset is the second offset="..." of the file).
-  const size_t first = bytes.find(" offset=\"");
-  const size_t second = bytes.find(" offset=\"", first + 1);
-  ASSERT_NE(second, std::string::npos);
-  const size_t offset = std::stoul(bytes.substr(second + 9));
-  const size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
-  const auto corrupt = [&](size_t word, std::uint32_t value)
+  auto cloud = MakeCloud(3000, false);
+  const std::string raw = WriteWithVtk<vtkXMLPolyDataWriter>(
+    cloud, "to_corrupt_raw.vtp", VtkDataMode::AppendedRaw, vtkXMLWriterBase::ZLIB, false);
+  const std::string base64 = WriteWithVtk<vtkXMLPolyDataWriter>(
+    cloud, "to_corrupt_base64.vtp", VtkDataMode::AppendedBase64, vtkXMLWriterBase::ZLIB, false);
+  const std::string inlined = OutputPath("to_corrupt_inline.vtp");
+  ASSERT_EQ(Write(cloud, inlined).Status, 1);
+  for (const std::string& good : { raw, base64, inlined })
   {
-    std::string copy = bytes;
-    std::memcpy(&copy[data + offset + 4 * word], &value, 4); // little endian, as written here
-    return copy;
-  };
-  // No blocks but a last block of 805306378 bytes (what the reviewed crashing file holds), a last
-  // block larger than the block size, a block count and a block size beyond the file.
-  for (const std::string& broken :
-    { corrupt(0, 0), corrupt(2, 1u << 30), corrupt(0, 1u << 30), corrupt(3, 1u << 30) })
-  {
-    const std::string path = WriteFile("corrupted.vtp", broken);
-    ExpectFailure(Read(path), { path, "corrupted appended data" });
+    SCOPED_TRACE(good);
+    const std::string bytes = FileText(good);
+    ASSERT_NE(bytes.find("header_type=\"UInt32\""), std::string::npos);
+    ASSERT_NE(bytes.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    // The header of the second array, the curvature (the point data come first, normals first).
+    size_t at = 0;
+    if (good == inlined)
+    {
+      const size_t second = bytes.find("format=\"binary\"", bytes.find("format=\"binary\"") + 1);
+      ASSERT_NE(second, std::string::npos);
+      at = bytes.find_first_not_of(" \t\r\n", bytes.find('>', second) + 1);
+    }
+    else
+    {
+      const size_t first = bytes.find(" offset=\"");
+      const size_t second = bytes.find(" offset=\"", first + 1);
+      ASSERT_NE(second, std::string::npos);
+      at = bytes.find('_', bytes.find("<AppendedData")) + 1 + std::stoul(bytes.substr(second + 9));
+    }
+    // No blocks but a last block of 805306378 bytes (what a reviewed crashing file held), a last
+    // block larger than the block size, a block count and a block size beyond the file.
+    const bool encoded = good != raw;
+    for (const std::string& broken :
+      { CorruptHeader(bytes, at, encoded, 0, 0), CorruptHeader(bytes, at, encoded, 2, 1u << 30),
+        CorruptHeader(bytes, at, encoded, 0, 1u << 30),
+        CorruptHeader(bytes, at, encoded, 3, 1u << 30) })
+    {
+      ASSERT_EQ(broken.size(), bytes.size());
+      const std::string path = WriteFile("corrupted.vtp", broken);
+      ExpectFailure(Read(path), { path, "corrupted binary data", "'Curvature'" });
+    }
+    ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(good), 3000));
   }
-  ExpectCloud(Read(good), 300);
+  // Uncompressed data whose byte count runs past the end of the file.
+  std::string uncompressed = FileText(WriteWithVtk<vtkXMLPolyDataWriter>(
+    cloud, "to_corrupt_plain.vtp", VtkDataMode::AppendedRaw, vtkXMLWriterBase::NONE, false));
+  const std::uint32_t huge = 1u << 30;
+  std::memcpy(
+    &uncompressed[uncompressed.find('_', uncompressed.find("<AppendedData")) + 1], &huge, 4);
+  const std::string path = WriteFile("corrupted_plain.vtp", uncompressed);
+  ExpectFailure(Read(path), { path, "corrupted binary data", "more bytes than the rest" });
 }
 
 TEST(PointCloudIO, PlyHeaderErrorsNameTheLine)
@@ -1374,7 +1664,7 @@ TEST(PointCloudIO, NonFinitePointsAreDroppedAndCounted)
   const std::string path =
     WriteFile("nan.xyz", "1 2 3\nnan 0 0\n4 5 6\n0 inf 0\n0 0 -Infinity\n7 8 9\n");
   const ReadResult r = Read(path);
-  ExpectCloud(r, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, 3));
   ExpectPoints(r.Cloud, { { 1, 2, 3 }, { 4, 5, 6 }, { 7, 8, 9 } });
   EXPECT_EQ(r.Dropped, 3);
   ASSERT_EQ(r.Warnings.size(), 1u);
@@ -1398,7 +1688,7 @@ TEST(PointCloudIO, NonFinitePointsAreDroppedAndCounted)
   const std::string ply = OutputPath("nan.ply");
   ASSERT_EQ(Write(pd, ply).Status, 1);
   const ReadResult p = Read(ply);
-  ExpectCloud(p, 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(p, 3));
   ExpectPoints(p.Cloud, { { 0, 0, 0 }, { 2, 2, 2 }, { 4, 4, 4 } });
   EXPECT_EQ(p.Dropped, 2);
   vtkDataArray* kept = p.Cloud->GetPointData()->GetArray("Label");
@@ -1446,7 +1736,7 @@ TEST(PointCloudIO, BadPcdFilesAreErrors)
     WriteFile("truncated.pcd", header + "DATA binary\n" + b.Data.substr(0, 30));
   ExpectFailure(Read(truncated), { truncated, "truncated" });
   const std::string ok = WriteFile("complete.pcd", header + "DATA binary\n" + b.Data);
-  ExpectCloud(Read(ok), 3);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(ok), 3));
   const std::string compressed =
     WriteFile("compressed.pcd", header + "DATA binary_compressed\n" + b.Data);
   ExpectFailure(Read(compressed), { compressed, "not supported", "line 9" });
@@ -1526,7 +1816,7 @@ TEST(PointCloudIO, WriterFailureLeavesNothingAndSuccessReplaces)
   const std::string path = WriteFile("replace.xyz", "this is not a point cloud\n");
   ASSERT_EQ(Write(cloud, path).Status, 1);
   EXPECT_FALSE(Exists(path + ".tmp"));
-  ExpectCloud(Read(path), 10);
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(Read(path), 10));
 }
 
 TEST(PointCloudIO, WritesAndReadsAnEmptyCloudConsistently)

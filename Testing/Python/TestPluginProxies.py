@@ -9,9 +9,11 @@
 - bad values are refused with a message: an unknown enumeration text, an unknown property, and a
   Frozen array that the input lacks (the filter's error, caught, and an empty output);
 - the Frozen recipe: Extract Selection with Preserve Topology marks points in vtkInsidedness, and
-  the particles drawn from them stay exactly where the input points are.
+  the particles drawn from them stay exactly where the input points are;
+- File > Open offers the reader for .vtp and .vtu, and it reads the raw appended data that
+  ParaView writes.
 
-Run by ctest as: pvpython TestPluginProxies.py <plugin.so> <Plugin source dir>
+Run by ctest as: pvpython TestPluginProxies.py <plugin.so> <Plugin source dir> <output dir>
 """
 import glob
 import os
@@ -206,4 +208,27 @@ assert len(stay) > 0.2 * final.GetNumberOfPoints(), (len(stay), final.GetNumberO
 moved = [i for i in stay if final.GetPoint(i) not in known]
 assert not moved, "%d frozen particles moved" % len(moved)
 print("frozen recipe: %d of %d particles frozen, none moved" % (len(stay), final.GetNumberOfPoints()))
+
+# --- File > Open offers the reader for .vtp and .vtu, and it reads what ParaView writes ----------
+# ParaView writes raw appended data, which ParaView 5.11's own XML readers cannot read with expat's
+# reparse deferral (Debian 12's libexpat1 2.5.0-1+deb12u2 and later).
+output_dir = sys.argv[3]
+factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+types = factory.GetSupportedFileTypes(servermanager.ActiveConnection.Session).split(";;")
+ours = [t for t in types if t.startswith("Point Cloud Files")]
+assert len(ours) == 1 and "*.vtp" in ours[0] and "*.vtu" in ours[0], ours
+for extension, writer in ((".vtp", "XMLPolyDataWriter"), (".vtu", "XMLUnstructuredGridWriter")):
+    path = os.path.join(output_dir, "plugin_scan" + extension)
+    data = small if extension == ".vtp" else MergeBlocks(Input=small)
+    SaveData(path, proxy=data)
+    with open(path, "rb") as f:
+        assert b'<AppendedData encoding="raw">' in f.read(), path
+    cloud = PointCloudReader(FileName=path)
+    cloud.UpdatePipeline()
+    read = servermanager.Fetch(cloud)
+    assert read.GetNumberOfPoints() == inputs.GetNumberOfPoints(), read.GetNumberOfPoints()
+    assert read.GetNumberOfVerts() == inputs.GetNumberOfPoints()
+    assert all(read.GetPoint(i) == inputs.GetPoint(i) for i in range(0, read.GetNumberOfPoints(), 7))
+    Delete(cloud)
+print("File > Open offers the reader for .vtp and .vtu; %d points read back" % inputs.GetNumberOfPoints())
 print("plugin proxies OK")
