@@ -54,5 +54,6 @@ if (NOT PCC_ENABLE_SANITIZERS)
   add_test(NAME PointCloudIO.WithoutReparseDeferral
     COMMAND TestPointCloudIO "--gtest_filter=PointCloudIO.*Vtp*:PointCloudIO.*Vtu*:PointCloudIO.VtksOwn*")
   set_tests_properties(PointCloudIO.WithoutReparseDeferral PROPERTIES TIMEOUT 120
-    ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:pcc_expat_without_deferral>;PCC_EXPAT_WITHOUT_DEFERRAL=1")
+    ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:pcc_expat_without_deferral>;PCC_EXPAT_WITHOUT_DEFERRAL=1;PCC_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/output-without-deferral")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output-without-deferral")
 endif ()

@@ -44,9 +44,12 @@
 
 namespace
 {
+// The test's files; the run under the expat shim, which may run at the same time, has its own
+// folder.
 std::string OutputPath(const std::string& name)
 {
-  return std::string(PCC_TEST_OUTPUT_DIR) + "/io_" + name;
+  const char* folder = std::getenv("PCC_TEST_OUTPUT_DIR");
+  return std::string(folder ? folder : PCC_TEST_OUTPUT_DIR) + "/io_" + name;
 }
 
 bool Exists(const std::string& path)
@@ -610,12 +613,29 @@ std::string FileText(const std::string& path)
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// The cloud `read` holds every array of MakeCloud's `cloud`, the same to the bit.
-void ExpectSameCloud(vtkPolyData* cloud, vtkPolyData* read)
+// Reads `path` with VTK's own vtkXMLPolyDataReader: its errors, and its output with vertex cells
+// made as this project's reader makes them.
+ReadResult ReadWithVtk(const std::string& path)
 {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  Messages messages;
+  messages.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
   ReadResult result;
-  result.Cloud = read;
-  ASSERT_NO_FATAL_FAILURE(ExpectCloud(result, cloud->GetNumberOfPoints()));
+  result.Cloud = vtkSmartPointer<vtkPolyData>::New();
+  result.Cloud->ShallowCopy(reader->GetOutput());
+  result.Cloud->SetVerts(nullptr);
+  vtkPointCloudUtilities::GenerateVertexCells(result.Cloud);
+  result.Errors = messages.Errors;
+  return result;
+}
+
+// A successful read of every array of MakeCloud's `cloud`, the same to the bit.
+void ExpectSameCloud(vtkPolyData* cloud, const ReadResult& r)
+{
+  ASSERT_NO_FATAL_FAILURE(ExpectCloud(r, cloud->GetNumberOfPoints()));
+  vtkPolyData* read = r.Cloud;
   EXPECT_EQ(read->GetPoints()->GetDataType(), cloud->GetPoints()->GetDataType());
   ExpectSameArray(cloud->GetPoints()->GetData(), read->GetPoints()->GetData());
   ExpectSameArray(cloud->GetPointData()->GetNormals(), read->GetPointData()->GetNormals());
@@ -654,7 +674,7 @@ TEST(PointCloudIO, ReadsVtpOfEveryDataModeAndCompressor)
           mode == VtkDataMode::AppendedRaw);
         EXPECT_EQ(text.find("vtkZLibDataCompressor") != std::string::npos,
           compressor == vtkXMLWriterBase::ZLIB);
-        ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, Read(path).Cloud));
+        ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, Read(path)));
       }
     }
   }
@@ -670,18 +690,7 @@ TEST(PointCloudIO, WrittenVtpIsReadByVtksOwnReader)
   EXPECT_EQ(text.find("<AppendedData"), std::string::npos);
   EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
   EXPECT_NE(text.find("vtkZLibDataCompressor"), std::string::npos);
-  vtkNew<vtkXMLPolyDataReader> reader;
-  Messages messages;
-  messages.Watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  ASSERT_TRUE(messages.Errors.empty()) << messages.AllErrors();
-  vtkNew<vtkPolyData> read;
-  read->ShallowCopy(reader->GetOutput());
-  // VTK's reader keeps the vertex cells, as written.
-  read->SetVerts(nullptr);
-  vtkPointCloudUtilities::GenerateVertexCells(read);
-  ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, read));
+  ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, ReadWithVtk(path)));
 }
 
 // Run only under the expat shim: with reparse deferral off, even VTK 9.2's own reader reads raw
@@ -695,13 +704,7 @@ TEST(PointCloudIO, VtksOwnReaderReadsAppendedDataWithoutReparseDeferral)
   auto cloud = MakeCloud(3000, false);
   const std::string path = WriteWithVtk<vtkXMLPolyDataWriter>(
     cloud, "vtk_raw.vtp", VtkDataMode::AppendedRaw, vtkXMLWriterBase::ZLIB, false);
-  vtkNew<vtkXMLPolyDataReader> reader;
-  Messages messages;
-  messages.Watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT_TRUE(messages.Errors.empty()) << messages.AllErrors();
-  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 3000);
+  ASSERT_NO_FATAL_FAILURE(ExpectSameCloud(cloud, ReadWithVtk(path)));
 }
 
 // A .vtu gives its points and point data; with faces, its triangles, quads and polygons.
