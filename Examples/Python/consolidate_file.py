@@ -2,7 +2,7 @@
 
     pvpython consolidate_file.py scan.xyz consolidated.ply [picture.png] [--plugin PATH]
 
-The input is any file the plugin's reader takes (.xyz .txt .pts .csv .pcd .ply .vtp .off .obj).
+The input is any file the plugin's reader takes (.xyz .txt .pts .csv .pcd .ply .vtp .vtu .off .obj).
 The plugin is found by PV_PLUGIN_PATH (autoload) or by --plugin, the path of
 PointCloudConsolidationPlugin.so. The picture needs a display: without one, run it under
 `xvfb-run -a -s -noreset pvpython ...` (Debian's ParaView renders through X). The core is five lines:

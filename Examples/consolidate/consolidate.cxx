@@ -55,8 +55,8 @@ commands:
   demo                   scan a built-in shape, consolidate it, evaluate both, write PLY files
                          and a PNG
 
-MESH is a triangle mesh file (.ply .obj .off .stl .vtp) or a built-in shape: sphere, torus,
-trefoil, twolegs. Point clouds: read .ply .xyz .txt .pts .csv .pcd .vtp .off .obj,
+MESH is a triangle mesh file (.ply .obj .off .stl .vtp .vtu) or a built-in shape: sphere,
+torus, trefoil, twolegs. Point clouds: read .ply .xyz .txt .pts .csv .pcd .vtp .vtu .off .obj,
 written as .ply (binary) .xyz .vtp.
 
 options of every command:
@@ -200,7 +200,7 @@ vtkSmartPointer<vtkPolyData> LoadMesh(const std::string& spec)
       stl->SetFileName(spec.c_str());
       source = stl;
     }
-    else if (ext == ".ply" || ext == ".obj" || ext == ".off" || ext == ".vtp")
+    else if (ext == ".ply" || ext == ".obj" || ext == ".off" || ext == ".vtp" || ext == ".vtu")
     {
       // Our reader, not vtkPLYReader: that one aborts the process on a truncated ascii PLY.
       auto reader = vtkSmartPointer<vtkPointCloudReader>::New();
@@ -210,7 +210,8 @@ vtkSmartPointer<vtkPolyData> LoadMesh(const std::string& spec)
     }
     else
     {
-      throw InputError(spec + ": unknown mesh format '" + ext + "' (use .ply .obj .off .stl .vtp)");
+      throw InputError(
+        spec + ": unknown mesh format '" + ext + "' (use .ply .obj .off .stl .vtp .vtu)");
     }
   }
   vtkNew<vtkTriangleFilter> triangles;
@@ -755,6 +756,8 @@ int Demo(const Arguments& args)
   vtkNew<vtkXMLPolyDataWriter> meshWriter;
   meshWriter->SetFileName((dir / "reference.vtp").string().c_str());
   meshWriter->SetInputData(reference);
+  // Inline data, as vtkPointCloudWriter writes: VTK 9.2 reads appended data with no expat of today.
+  meshWriter->SetDataModeToBinary();
   meshWriter->Write();
   MessageCapture::ThrowIfErrors("writing the reference mesh");
 

@@ -217,7 +217,7 @@ factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
 types = factory.GetSupportedFileTypes(servermanager.ActiveConnection.Session).split(";;")
 ours = [t for t in types if t.startswith("Point Cloud Files")]
 assert len(ours) == 1 and "*.vtp" in ours[0] and "*.vtu" in ours[0], ours
-for extension, writer in ((".vtp", "XMLPolyDataWriter"), (".vtu", "XMLUnstructuredGridWriter")):
+for extension in (".vtp", ".vtu"):
     path = os.path.join(output_dir, "plugin_scan" + extension)
     data = small if extension == ".vtp" else MergeBlocks(Input=small)
     SaveData(path, proxy=data)

@@ -2,8 +2,9 @@
 //
 //   ConsolidateFile in.xyz out.ply [--augmented] [--iterations N] [--threads N]
 //
-// The input is any file vtkPointCloudReader reads (.ply .xyz .txt .pts .csv .pcd .vtp .off .obj),
-// the output .ply, .xyz or .vtp (with the normals). Exit status 0 ok, 1 bad input, 2 bad usage.
+// The input is any file vtkPointCloudReader reads (.ply .xyz .txt .pts .csv .pcd .vtp .vtu .off
+// .obj), the output .ply, .xyz or .vtp (with the normals). Exit status 0 ok, 1 bad input, 2 bad
+// usage.
 #include "vtkIterativeConsolidation.h"
 #include "vtkPointCloudReader.h"
 #include "vtkPointCloudUtilities.h"
