@@ -566,7 +566,8 @@ TEST(PointCloudIO, VtpNormalsOfAnotherNameOrTypeBecomeFloatNormals)
 namespace
 {
 // VTK's own writer, in one of its data modes, with a compressor (vtkXMLWriterBase::NONE, ZLIB,
-// LZ4, LZMA) and 32- or 64-bit headers; small blocks, so that arrays span several.
+// LZ4, LZMA) and 32- or 64-bit headers; blocks of 8 KiB, so that arrays span several, and the
+// fastest level (LZMA's default allocates 64 MiB a block, which the sanitizer build fills).
 enum class VtkDataMode
 {
   AppendedRaw,
@@ -584,7 +585,8 @@ std::string WriteWithVtk(
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
   writer->SetCompressorType(compressor);
-  writer->SetBlockSize(1024);
+  writer->SetBlockSize(8192);
+  writer->SetCompressionLevel(1);
   header64 ? writer->SetHeaderTypeToUInt64() : writer->SetHeaderTypeToUInt32();
   switch (mode)
   {
