@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkSampleShapeSource);
@@ -27,7 +28,8 @@ vtkStandardNewMacro(vtkSampleShapeSource);
 namespace
 {
 
-const char* const ShapeNames[] = { "sphere", "torus", "trefoil", "twolegs" };
+const char* const ShapeNames[] = { "sphere", "torus", "trefoil", "twolegs", "earedhead", "fin",
+  "hand", "feet" };
 
 // A closed curve: point and derivative at parameter t in [0, 2 pi).
 using ClosedCurve = std::function<void(double t, double point[3], double derivative[3])>;
@@ -195,8 +197,65 @@ double SmoothMin(double a, double b, double k)
   return std::min(a, b) - 0.25 * k * h * h;
 }
 
-// Grid spacing of the TWO_LEGS contour times Resolution.
-constexpr double TwoLegsSpacingTimesResolution = 2.4;
+// A capsule evaluated at p with each coordinate divided by `scale` (1 keeps it round, below 1
+// flattens it along that axis; a and b are in the scaled coordinates): |value| stays at least
+// about the distance to its surface.
+double ScaledCapsule(
+  const double p[3], const double scale[3], const double a[3], const double b[3], double radius)
+{
+  const double q[3] = { p[0] / scale[0], p[1] / scale[1], p[2] / scale[2] };
+  return Capsule(q, a, b, radius);
+}
+
+// The legs of TWO_LEGS and FEET: upright capsules of radius 0.14 at x = +-0.19 (a 0.1 gap)
+// from z = `bottom` to 1. Their smooth minimum only changes the field where the two distances
+// differ by less than 0.08, i.e. away from both leg surfaces, so the gap stays open; a plain
+// minimum would leave a crease in the field that becomes a sharp ridge at the crotch.
+double Legs(const double x[3], double bottom)
+{
+  const double legL0[3] = { -0.19, 0.0, bottom }, legL1[3] = { -0.19, 0.0, 1.0 };
+  const double legR0[3] = { 0.19, 0.0, bottom }, legR1[3] = { 0.19, 0.0, 1.0 };
+  return SmoothMin(Capsule(x, legL0, legL1, 0.14), Capsule(x, legR0, legR1, 0.14), 0.08);
+}
+
+// The pelvis (horizontal) and torso (upright) of TWO_LEGS and FEET, with elliptic
+// cross-sections.
+double PelvisAndTorso(const double x[3])
+{
+  const double pelvisScale[3] = { 1.0, 0.8, 1.0 };
+  const double pelvis0[3] = { -0.17, 0.0, 1.0 }, pelvis1[3] = { 0.17, 0.0, 1.0 };
+  const double torsoScale[3] = { 1.0, 0.75, 1.0 };
+  const double torso0[3] = { 0.0, 0.0, 1.0 }, torso1[3] = { 0.0, 0.0, 1.55 };
+  return SmoothMin(ScaledCapsule(x, pelvisScale, pelvis0, pelvis1, 0.23),
+    ScaledCapsule(x, torsoScale, torso0, torso1, 0.25), 0.1);
+}
+
+// An implicit shape: its function, the box that holds its surface and the grid spacing of its
+// contour times Resolution (finer for thin parts: a few cells across their thickness).
+struct ImplicitShape
+{
+  double Box[6];
+  double SpacingTimesResolution;
+};
+
+ImplicitShape ImplicitShapeOf(int shape)
+{
+  switch (shape)
+  {
+    case vtkSampleShapeSource::TWO_LEGS:
+      return { { -0.42, 0.42, -0.21, 0.21, -0.02, 1.82 }, 2.4 };
+    case vtkSampleShapeSource::EARED_HEAD:
+      return { { -0.51, 0.51, -0.42, 0.42, 0.06, 1.6 }, 1.5 };
+    case vtkSampleShapeSource::FIN:
+      return { { -0.9, 0.9, -0.9, 0.9, 0.47, 1.04 }, 1.5 };
+    case vtkSampleShapeSource::HAND:
+      return { { -0.35, 0.35, -0.1, 0.1, -0.27, 1.2 }, 1.5 };
+    case vtkSampleShapeSource::FEET:
+      return { { -0.42, 0.42, -0.21, 0.37, -0.02, 1.82 }, 1.5 };
+    default:
+      return { { 0, 0, 0, 0, 0, 0 }, 0.0 };
+  }
+}
 
 } // namespace
 
@@ -207,7 +266,7 @@ vtkSampleShapeSource::vtkSampleShapeSource()
 
 const char* vtkSampleShapeSource::GetShapeName(int shape)
 {
-  return shape >= SPHERE && shape <= TWO_LEGS ? ShapeNames[shape] : nullptr;
+  return shape >= SPHERE && shape <= FEET ? ShapeNames[shape] : nullptr;
 }
 
 bool vtkSampleShapeSource::SetShapeByName(const char* name)
@@ -216,7 +275,7 @@ bool vtkSampleShapeSource::SetShapeByName(const char* name)
   {
     return false;
   }
-  for (int s = SPHERE; s <= TWO_LEGS; ++s)
+  for (int s = SPHERE; s <= FEET; ++s)
   {
     if (std::strcmp(name, ShapeNames[s]) == 0)
     {
@@ -227,25 +286,84 @@ bool vtkSampleShapeSource::SetShapeByName(const char* name)
   return false;
 }
 
-double vtkSampleShapeSource::EvaluateTwoLegsFunction(const double x[3])
+bool vtkSampleShapeSource::IsImplicitShape(int shape)
 {
-  // Legs: upright capsules of radius 0.14 centred at x = +-0.19 (a 0.1 gap), feet at z = 0.
-  // Their smooth minimum only changes the field where the two distances differ by less than
-  // 0.08, i.e. away from both leg surfaces, so the gap stays open; a plain minimum would leave
-  // a crease in the field that becomes a sharp ridge at the crotch.
-  const double legL0[3] = { -0.19, 0.0, 0.14 }, legL1[3] = { -0.19, 0.0, 1.0 };
-  const double legR0[3] = { 0.19, 0.0, 0.14 }, legR1[3] = { 0.19, 0.0, 1.0 };
-  const double legs =
-    SmoothMin(Capsule(x, legL0, legL1, 0.14), Capsule(x, legR0, legR1, 0.14), 0.08);
-  // Pelvis (horizontal) and torso (upright) with elliptic cross-sections: capsules evaluated
-  // with y stretched, which keeps |f| >= the distance to their surfaces.
-  const double pelvisPoint[3] = { x[0], x[1] / 0.8, x[2] };
-  const double pelvis0[3] = { -0.17, 0.0, 1.0 }, pelvis1[3] = { 0.17, 0.0, 1.0 };
-  const double pelvis = Capsule(pelvisPoint, pelvis0, pelvis1, 0.23);
-  const double torsoPoint[3] = { x[0], x[1] / 0.75, x[2] };
-  const double torso0[3] = { 0.0, 0.0, 1.0 }, torso1[3] = { 0.0, 0.0, 1.55 };
-  const double torso = Capsule(torsoPoint, torso0, torso1, 0.25);
-  return SmoothMin(SmoothMin(pelvis, torso, 0.1), legs, 0.08);
+  return ImplicitShapeOf(shape).SpacingTimesResolution > 0.0;
+}
+
+double vtkSampleShapeSource::EvaluateImplicitFunction(int shape, const double x[3])
+{
+  switch (shape)
+  {
+    case TWO_LEGS:
+      // The legs reach down to the floor: their capsules end at z = 0.14 - 0.14.
+      return SmoothMin(PelvisAndTorso(x), Legs(x, 0.14), 0.08);
+    case EARED_HEAD:
+    {
+      // A head (a sphere of radius 0.42 at z = 0.48) with two ears rising outward from inside
+      // it: flat stadiums in the plane y = 0 (segments with a radius of 0.12 in that plane),
+      // thickened to 0.029 (1.5 % of the diagonal) with a round rim, the distance to the
+      // stadium less half the thickness.
+      const double head0[3] = { 0.0, 0.0, 0.48 };
+      const double head = Capsule(x, head0, head0, 0.42);
+      double ears = std::numeric_limits<double>::infinity();
+      for (const double side : { -1.0, 1.0 })
+      {
+        const double ear0[3] = { 0.12 * side, 0.0, 0.75 }, ear1[3] = { 0.33 * side, 0.0, 1.45 };
+        const double inPlane[3] = { x[0], 0.0, x[2] };
+        const double outside = std::max(Capsule(inPlane, ear0, ear1, 0.12), 0.0);
+        ears = std::min(ears, std::hypot(outside, x[1]) - 0.0145);
+      }
+      return SmoothMin(head, ears, 0.04);
+    }
+    case FIN:
+    {
+      // A spherical cap shell: the unit sphere's points within 60 degrees of +z, 0.03 thick,
+      // with a round free rim. In the (rho, z) half-plane it is the set within 0.015 of an arc
+      // of the unit circle; beyond the arc's end the distance is to the rim circle.
+      const double rho = std::hypot(x[0], x[1]);
+      const double rimRho = std::sin(M_PI / 3.0), rimZ = std::cos(M_PI / 3.0);
+      const bool onArc = rho * rimZ <= x[2] * rimRho; // polar angle at most 60 degrees
+      const double d =
+        onArc ? std::abs(std::hypot(rho, x[2]) - 1.0) : std::hypot(rho - rimRho, x[2] - rimZ);
+      return d - 0.015;
+    }
+    case HAND:
+    {
+      // A palm 0.175 thick (a flat stadium in the plane y = 0, thickened with a round rim, as
+      // the ears of EARED_HEAD) with four fingers of radius 0.045, 0.03 apart, and a thumb of
+      // radius 0.05 to the side.
+      const double palm0[3] = { -0.08, 0.0, 0.0 }, palm1[3] = { -0.08, 0.0, 0.4 };
+      const double inPlane[3] = { x[0], 0.0, x[2] };
+      const double outside = std::max(Capsule(inPlane, palm0, palm1, 0.1625), 0.0);
+      double hand = std::hypot(outside, x[1]) - 0.0875;
+      const double fingerX[4] = { -0.26, -0.14, -0.02, 0.1 };
+      const double fingerTop[4] = { 0.95, 1.1, 1.15, 1.02 };
+      for (int f = 0; f < 4; ++f)
+      {
+        const double base[3] = { fingerX[f], 0.0, 0.45 },
+                     tip[3] = { fingerX[f], 0.0, fingerTop[f] };
+        hand = SmoothMin(hand, Capsule(x, base, tip, 0.045), 0.03);
+      }
+      const double thumb0[3] = { 0.1, 0.0, 0.05 }, thumb1[3] = { 0.28, 0.0, 0.45 };
+      return SmoothMin(hand, Capsule(x, thumb0, thumb1, 0.05), 0.05);
+    }
+    case FEET:
+    {
+      // TWO_LEGS on shorter legs, standing on two feet: capsules of radius 0.08 along y,
+      // flattened along z to 0.6 (0.096 high; the segment is given in the scaled coordinates,
+      // at z = 0.048), with flat-ish soles at z = 0 that no view from above sees.
+      const double flat[3] = { 1.0, 1.0, 0.6 };
+      const double footL0[3] = { -0.19, -0.05, 0.08 }, footL1[3] = { -0.19, 0.28, 0.08 };
+      const double footR0[3] = { 0.19, -0.05, 0.08 }, footR1[3] = { 0.19, 0.28, 0.08 };
+      const double feet = std::min(
+        ScaledCapsule(x, flat, footL0, footL1, 0.08), ScaledCapsule(x, flat, footR0, footR1, 0.08));
+      const double legs = SmoothMin(Legs(x, 0.2), feet, 0.05);
+      return SmoothMin(PelvisAndTorso(x), legs, 0.08);
+    }
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 int vtkSampleShapeSource::RequestData(
@@ -298,12 +416,20 @@ int vtkSampleShapeSource::RequestData(
         0.25, 4 * res, std::max(8, res / 4), mesh);
       break;
     case TWO_LEGS:
+    case EARED_HEAD:
+    case FIN:
+    case HAND:
+    case FEET:
     {
-      // Sample on a grid with a margin of three cells beyond the shape (about
-      // [-0.40, 0.40] x [-0.19, 0.19] x [0, 1.8]), so the contour closes inside the grid.
-      const double h = TwoLegsSpacingTimesResolution / res;
-      const double lo[3] = { -0.42 - 3 * h, -0.21 - 3 * h, -0.02 - 3 * h };
-      const double hi[3] = { 0.42 + 3 * h, 0.21 + 3 * h, 1.82 + 3 * h };
+      // Sample on a grid with a margin of three cells beyond the shape's box, so the contour
+      // closes inside the grid.
+      const int shape = this->Shape;
+      const ImplicitShape implicit = ImplicitShapeOf(shape);
+      const double h = implicit.SpacingTimesResolution / res;
+      const double lo[3] = { implicit.Box[0] - 3 * h, implicit.Box[2] - 3 * h,
+        implicit.Box[4] - 3 * h };
+      const double hi[3] = { implicit.Box[1] + 3 * h, implicit.Box[3] + 3 * h,
+        implicit.Box[5] + 3 * h };
       int dims[3];
       for (int c = 0; c < 3; ++c)
       {
@@ -314,7 +440,7 @@ int vtkSampleShapeSource::RequestData(
       image->SetOrigin(lo[0], lo[1], lo[2]);
       image->SetSpacing(h, h, h);
       vtkNew<vtkFloatArray> values;
-      values->SetName("TwoLegsFunction");
+      values->SetName("ImplicitFunction");
       values->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
       float* v = values->GetPointer(0);
       vtkPointCloudUtilities::For(0, dims[2],
@@ -327,7 +453,8 @@ int vtkSampleShapeSource::RequestData(
               for (int i = 0; i < dims[0]; ++i)
               {
                 const double p[3] = { lo[0] + i * h, lo[1] + j * h, lo[2] + k * h };
-                v[(k * dims[1] + j) * dims[0] + i] = static_cast<float>(EvaluateTwoLegsFunction(p));
+                v[(k * dims[1] + j) * dims[0] + i] =
+                  static_cast<float>(EvaluateImplicitFunction(shape, p));
               }
             }
           }
@@ -372,9 +499,9 @@ int vtkSampleShapeSource::RequestData(
             {
               double q[3] = { p[0], p[1], p[2] };
               q[c] = p[c] + step;
-              const double fp = EvaluateTwoLegsFunction(q);
+              const double fp = EvaluateImplicitFunction(shape, q);
               q[c] = p[c] - step;
-              g[c] = fp - EvaluateTwoLegsFunction(q);
+              g[c] = fp - EvaluateImplicitFunction(shape, q);
             }
             vtkMath::Normalize(g);
             normals->SetTypedTuple(id,

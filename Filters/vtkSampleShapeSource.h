@@ -22,19 +22,37 @@
  * - TWO_LEGS: a standing lower body along +z (feet at z = 0, about 0.8 x 0.38 x 1.8): a torso
  *   and a pelvis blended smoothly into two legs of radius 0.14 with a 0.1 gap between them, the
  *   paper's crotch case (the inner sides of the legs face each other and are hidden from, or
- *   grazing for, a front/back scanner). It is the zero set of EvaluateTwoLegsFunction(), a
- *   smooth union (polynomial smooth minimum) of capsules, sampled on a grid of spacing
- *   2.4 / Resolution and contoured by vtkFlyingEdges3D (93,804 triangles by default);
- *   normals are the normalised gradient of the function at each vertex.
+ *   grazing for, a front/back scanner).
+ *
+ * Shapes with thin parts, open rims and undersides that views from above miss, the parts where
+ * hole filling is most likely to invent surface:
+ * - EARED_HEAD: a head (a sphere of radius 0.42) with two thin flat ears rising outward to
+ *   z = 1.58, 0.029 thick (1.5 % of the diagonal) with round rims.
+ * - FIN: a thin curved plate with a free rim: the points of the unit sphere within 60 degrees
+ *   of +z, 0.03 thick (1.2 % of the diagonal), with a round rim.
+ * - HAND: a flat palm (0.175 thick, with a round rim) with four fingers of radius 0.045,
+ *   0.03 apart, and a thumb.
+ * - FEET: TWO_LEGS on shorter legs standing on two feet, whose soles at z = 0 no view from
+ *   above sees.
+ *
+ * TWO_LEGS, EARED_HEAD, FIN, HAND and FEET are each the zero set of
+ * EvaluateImplicitFunction(), a smooth union (polynomial smooth minimum) of capsules, flat
+ * stadiums thickened with a round rim and flattened capsules or, for FIN, the distance to an
+ * arc of a circle turned about z,
+ * sampled on a grid of spacing 2.4 / Resolution (TWO_LEGS, FEET) or 1.5 / Resolution (the
+ * thin shapes) and contoured by vtkFlyingEdges3D (93,804 triangles for TWO_LEGS by default);
+ * normals are the normalised gradient of the function at each vertex.
  *
  * The sphere, torus and trefoil vertices lie on the exact surface; at the default Resolution
  * their faceting error (largest distance of a triangle from the surface) is below 0.005 % of
  * the bounding-box diagonal. The two-legs contour's is 0.021 % at the arch of the crotch (radius
  * about 0.05) and below 0.012 % on 99.9 % of its triangles; it falls as 1/Resolution^2
- * (measured in TestSampleShapeSource). Everything is deterministic.
+ * (measured in TestSampleShapeSource). That of the shapes with thin parts is below 0.05 %, the
+ * largest at the ears' and the fin's rims and in the webs between fingers and palm.
+ * Everything is deterministic.
  *
- * @warning TWO_LEGS samples its function and contours it with vtkSMPTools; the mesh does not
- * depend on the number of threads.
+ * @warning The implicit shapes sample their function and contour it with vtkSMPTools; the mesh
+ * does not depend on the number of threads.
  *
  * @sa vtkVirtualScanner vtkPointCloudQuality
  */
@@ -56,23 +74,32 @@ public:
     SPHERE = 0,
     TORUS = 1,
     TREFOIL_KNOT = 2,
-    TWO_LEGS = 3
+    TWO_LEGS = 3,
+    EARED_HEAD = 4,
+    FIN = 5,
+    HAND = 6,
+    FEET = 7
   };
 
   ///@{
   /**
    * Which shape to produce. Default SPHERE; one of the Shapes values.
    */
-  vtkSetClampMacro(Shape, int, SPHERE, TWO_LEGS);
+  vtkSetClampMacro(Shape, int, SPHERE, FEET);
   vtkGetMacro(Shape, int);
   void SetShapeToSphere() { this->SetShape(SPHERE); }
   void SetShapeToTorus() { this->SetShape(TORUS); }
   void SetShapeToTrefoilKnot() { this->SetShape(TREFOIL_KNOT); }
   void SetShapeToTwoLegs() { this->SetShape(TWO_LEGS); }
+  void SetShapeToEaredHead() { this->SetShape(EARED_HEAD); }
+  void SetShapeToFin() { this->SetShape(FIN); }
+  void SetShapeToHand() { this->SetShape(HAND); }
+  void SetShapeToFeet() { this->SetShape(FEET); }
   ///@}
 
   /**
-   * Short name of a shape: "sphere", "torus", "trefoil", "twolegs"; nullptr for any other value.
+   * Short name of a shape: "sphere", "torus", "trefoil", "twolegs", "earedhead", "fin", "hand",
+   * "feet"; nullptr for any other value.
    */
   static const char* GetShapeName(int shape);
 
@@ -92,10 +119,17 @@ public:
   ///@}
 
   /**
-   * The implicit function whose zero set is the TWO_LEGS surface: negative inside, positive
-   * outside, smooth, with |value| at least about the distance to the surface near it.
+   * Whether `shape` is the zero set of an implicit function (TWO_LEGS, EARED_HEAD, FIN, HAND,
+   * FEET), contoured from a grid.
    */
-  static double EvaluateTwoLegsFunction(const double x[3]);
+  static bool IsImplicitShape(int shape);
+
+  /**
+   * The implicit function whose zero set is the surface of `shape`: negative inside, positive
+   * outside, smooth (C1), with |value| at least about the distance to the surface near it. NaN for
+   * a shape that IsImplicitShape() denies.
+   */
+  static double EvaluateImplicitFunction(int shape, const double x[3]);
 
 protected:
   vtkSampleShapeSource();

@@ -3,8 +3,10 @@
     <SourceProxy name="SampleShapeSource" class="vtkSampleShapeSource" label="Sample Shape">
       <Documentation short_help="A built-in closed mesh with a known answer.">
         Closed, outward-oriented triangle meshes for trying the consolidation filters: a unit
-        sphere, a torus, a trefoil-knot tube (smooth and self-occluding) and a two-legged body
-        (the paper's crotch case). Feed one to Virtual Scanner for a scan whose true surface is known.
+        sphere, a torus, a trefoil-knot tube (smooth and self-occluding), a two-legged body
+        (the paper's crotch case), and shapes with thin parts and unseen undersides: a head with
+        two thin ears, a thin curved fin with a free rim, a hand with fingers, and the two-legged
+        body standing on feet whose soles no view sees. Feed one to Virtual Scanner for a scan whose true surface is known.
       </Documentation>
       <IntVectorProperty name="Shape" command="SetShape" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -12,6 +14,10 @@
           <Entry value="1" text="Torus"/>
           <Entry value="2" text="Trefoil knot"/>
           <Entry value="3" text="Two legs"/>
+          <Entry value="4" text="Eared head"/>
+          <Entry value="5" text="Fin"/>
+          <Entry value="6" text="Hand"/>
+          <Entry value="7" text="Feet"/>
         </EnumerationDomain>
         <Documentation>Which shape to generate.</Documentation>
       </IntVectorProperty>

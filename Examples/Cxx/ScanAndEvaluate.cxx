@@ -1,7 +1,7 @@
 // A C++ pipeline over the module: a built-in shape, scanned by the virtual scanner, written as
 // PLY, and measured against the shape it came from.
 //
-//   ScanAndEvaluate [shape] [out.ply]     (shape: sphere, torus, trefoil, twolegs)
+//   ScanAndEvaluate [shape] [out.ply]     (shape: a name of vtkSampleShapeSource's)
 #include "vtkPointCloudQuality.h"
 #include "vtkPointCloudUtilities.h"
 #include "vtkPointCloudWriter.h"

@@ -191,20 +191,27 @@ TEST(SampleShapeSource, Names)
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::TORUS), "torus");
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::TREFOIL_KNOT), "trefoil");
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::TWO_LEGS), "twolegs");
-  EXPECT_EQ(vtkSampleShapeSource::GetShapeName(4), nullptr);
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::EARED_HEAD), "earedhead");
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::FIN), "fin");
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::HAND), "hand");
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::FEET), "feet");
+  EXPECT_EQ(vtkSampleShapeSource::GetShapeName(8), nullptr);
   EXPECT_EQ(vtkSampleShapeSource::GetShapeName(-1), nullptr);
   vtkNew<vtkSampleShapeSource> source;
   EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::SPHERE);
   EXPECT_EQ(source->GetResolution(), 256);
-  for (int s = 0; s < 4; ++s)
+  for (int s = 0; s < 8; ++s)
   {
     EXPECT_TRUE(source->SetShapeByName(vtkSampleShapeSource::GetShapeName(s)));
     EXPECT_EQ(source->GetShape(), s);
+    EXPECT_EQ(vtkSampleShapeSource::IsImplicitShape(s), s >= vtkSampleShapeSource::TWO_LEGS);
   }
+  EXPECT_TRUE(std::isnan(vtkSampleShapeSource::EvaluateImplicitFunction(
+    vtkSampleShapeSource::SPHERE, std::array<double, 3>{ 0, 0, 0 }.data())));
   EXPECT_FALSE(source->SetShapeByName("cube"));
   EXPECT_FALSE(source->SetShapeByName("Sphere"));
   EXPECT_FALSE(source->SetShapeByName(nullptr));
-  EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::TWO_LEGS);
+  EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::FEET);
 }
 
 TEST(SampleShapeSource, Sphere)
@@ -291,6 +298,47 @@ TEST(SampleShapeSource, TrefoilKnot)
   EXPECT_LT(faceting, 1e-4 * mesh.Diagonal);
 }
 
+namespace
+{
+// An implicit shape's contour: the distance of the triangle centroids from the zero set, to
+// first order |f| / |grad f|, below `faceting` times the diagonal; normals along the function's
+// gradient (outward).
+void CheckImplicitSurface(int shape, const Mesh& mesh, double faceting)
+{
+  const auto f = [shape](const Vec& x)
+  { return vtkSampleShapeSource::EvaluateImplicitFunction(shape, x.data()); };
+  double largest = 0.0;
+  for (const auto& t : mesh.Triangles)
+  {
+    const Vec c = Centroid(mesh, t);
+    Vec g;
+    for (int k = 0; k < 3; ++k)
+    {
+      Vec q = c;
+      q[k] += 1e-6;
+      const double fp = f(q);
+      q[k] -= 2e-6;
+      g[k] = (fp - f(q)) / 2e-6;
+    }
+    largest = std::max(largest, std::abs(f(c)) / Norm(g));
+  }
+  std::cout << vtkSampleShapeSource::GetShapeName(shape) << ": faceting "
+            << 100.0 * largest / mesh.Diagonal << " % of the diagonal\n";
+  EXPECT_LT(largest, faceting * mesh.Diagonal);
+  std::size_t against = 0;
+  for (std::size_t i = 0; i < mesh.Points.size(); i += 13)
+  {
+    Vec q = mesh.Points[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      q[c] += 1e-4 * mesh.Normals[i][c];
+    }
+    against += f(q) <= f(mesh.Points[i]);
+  }
+  EXPECT_EQ(against, 0u) << "normals against the gradient";
+}
+} // namespace
+
 TEST(SampleShapeSource, TwoLegs)
 {
   auto pd = Generate(vtkSampleShapeSource::TWO_LEGS);
@@ -320,37 +368,8 @@ TEST(SampleShapeSource, TwoLegs)
   EXPECT_EQ(inGap, 0u);
   EXPECT_GT(left, 5000u);
   EXPECT_GT(right, 5000u);
-  // Distance of the triangle centroids from the zero set, to first order |f| / |grad f|. The
-  // largest values are at the arch of the crotch (radius about 0.05).
-  double faceting = 0.0;
-  for (const auto& t : mesh.Triangles)
-  {
-    const Vec c = Centroid(mesh, t);
-    Vec g;
-    for (int k = 0; k < 3; ++k)
-    {
-      Vec q = c;
-      q[k] += 1e-6;
-      const double fp = vtkSampleShapeSource::EvaluateTwoLegsFunction(q.data());
-      q[k] -= 2e-6;
-      g[k] = (fp - vtkSampleShapeSource::EvaluateTwoLegsFunction(q.data())) / 2e-6;
-    }
-    faceting = std::max(
-      faceting, std::abs(vtkSampleShapeSource::EvaluateTwoLegsFunction(c.data())) / Norm(g));
-  }
-  std::cout << "twolegs: faceting " << 100.0 * faceting / mesh.Diagonal << " % of the diagonal\n";
-  EXPECT_LT(faceting, 2.5e-4 * mesh.Diagonal);
-  // Normals agree with the implicit function's gradient direction (outward).
-  for (std::size_t i = 0; i < mesh.Points.size(); i += 13)
-  {
-    Vec q = mesh.Points[i];
-    for (int c = 0; c < 3; ++c)
-    {
-      q[c] += 1e-3 * mesh.Normals[i][c];
-    }
-    EXPECT_GT(vtkSampleShapeSource::EvaluateTwoLegsFunction(q.data()),
-      vtkSampleShapeSource::EvaluateTwoLegsFunction(mesh.Points[i].data()));
-  }
+  // The largest faceting is at the arch of the crotch (radius about 0.05).
+  CheckImplicitSurface(vtkSampleShapeSource::TWO_LEGS, mesh, 2.5e-4);
 }
 
 TEST(SampleShapeSource, ResolutionAndDeterminism)
@@ -373,4 +392,74 @@ TEST(SampleShapeSource, ResolutionAndDeterminism)
   }
   const Mesh mesh = ToMesh(Generate(vtkSampleShapeSource::TREFOIL_KNOT, 16));
   EXPECT_EQ(mesh.Triangles.size(), 2u * 64u * 8u);
+}
+
+// The shapes with thin parts: closed, one piece, oriented, on their implicit surface, of the
+// documented size, with the thin parts as thin as documented.
+TEST(SampleShapeSource, ThinParts)
+{
+  for (const int shape : { vtkSampleShapeSource::EARED_HEAD, vtkSampleShapeSource::FIN,
+         vtkSampleShapeSource::HAND, vtkSampleShapeSource::FEET })
+  {
+    SCOPED_TRACE(vtkSampleShapeSource::GetShapeName(shape));
+    auto pd = Generate(shape);
+    const Mesh mesh = ToMesh(pd);
+    std::cout << vtkSampleShapeSource::GetShapeName(shape) << ": " << mesh.Triangles.size()
+              << " triangles, diagonal " << mesh.Diagonal << "\n";
+    EXPECT_GE(mesh.Triangles.size(), 30000u);
+    EXPECT_LE(mesh.Triangles.size(), 600000u);
+    CheckClosedOriented(pd, mesh, 2);
+    // The largest faceting is at the thinnest rims and the webs between fingers and palm.
+    CheckImplicitSurface(shape, mesh, 5e-4);
+    double b[6];
+    pd->GetBounds(b);
+    // The thickness of the thin part: the largest |y| of the ears above the head, the spread
+    // of the fin's radii, the gaps between the fingers, the height of the soles.
+    double thin = 0.0;
+    std::size_t count = 0;
+    for (const Vec& p : mesh.Points)
+    {
+      switch (shape)
+      {
+        case vtkSampleShapeSource::EARED_HEAD:
+          if (p[2] > 1.0)
+          {
+            thin = std::max(thin, 2.0 * std::abs(p[1]));
+            ++count;
+          }
+          break;
+        case vtkSampleShapeSource::FIN:
+          thin = std::max(thin, 2.0 * std::abs(Norm(p) - 1.0));
+          ++count;
+          break;
+        case vtkSampleShapeSource::HAND:
+          // Between two fingers (x = -0.2, midway between the first two) at z = 0.8: no surface.
+          count += p[2] > 0.75 && p[2] < 0.85 && std::abs(p[0] + 0.2) < 0.01;
+          break;
+        default:
+          count += p[2] < 0.005;
+          break;
+      }
+    }
+    switch (shape)
+    {
+      case vtkSampleShapeSource::EARED_HEAD:
+        EXPECT_NEAR(thin, 0.029, 0.002);
+        EXPECT_NEAR(b[5], 1.5845, 0.002);
+        EXPECT_GT(count, 5000u);
+        break;
+      case vtkSampleShapeSource::FIN:
+        EXPECT_NEAR(thin, 0.03, 0.002);
+        EXPECT_NEAR(b[1], std::sin(M_PI / 3.0) + 0.015, 0.005);
+        break;
+      case vtkSampleShapeSource::HAND:
+        EXPECT_EQ(count, 0u);
+        EXPECT_NEAR(b[5], 1.195, 0.01);
+        break;
+      default:
+        EXPECT_NEAR(b[4], 0.0, 0.002);
+        EXPECT_GT(count, 500u); // the soles
+        break;
+    }
+  }
 }
