@@ -29,7 +29,7 @@ namespace
 {
 
 const char* const ShapeNames[] = { "sphere", "torus", "trefoil", "twolegs", "earedhead", "fin",
-  "hand", "feet" };
+  "hand", "feet", "mug", "chair" };
 
 // A closed curve: point and derivative at parameter t in [0, 2 pi).
 using ClosedCurve = std::function<void(double t, double point[3], double derivative[3])>;
@@ -230,6 +230,27 @@ double PelvisAndTorso(const double x[3])
     ScaledCapsule(x, torsoScale, torso0, torso1, 0.25), 0.1);
 }
 
+// A box of half sizes `half` about `centre` with its edges and corners rounded by `radius`
+// (beyond the half sizes): the exact distance outside, and a lower bound inside.
+double RoundedBox(const double p[3], const double centre[3], const double half[3], double radius)
+{
+  double outside = 0.0, inside = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; ++c)
+  {
+    const double q = std::abs(p[c] - centre[c]) - half[c];
+    outside += q > 0.0 ? q * q : 0.0;
+    inside = std::max(inside, q);
+  }
+  return std::sqrt(outside) + std::min(inside, 0.0) - radius;
+}
+
+// Distance in a plane from (u, v) to the segment from (u0, v0) to (u1, v1).
+double SegmentDistance(double u, double v, double u0, double v0, double u1, double v1)
+{
+  const double a[3] = { u0, v0, 0.0 }, b[3] = { u1, v1, 0.0 }, p[3] = { u, v, 0.0 };
+  return Capsule(p, a, b, 0.0);
+}
+
 // An implicit shape: its function, the box that holds its surface and the grid spacing of its
 // contour times Resolution (finer for thin parts: a few cells across their thickness).
 struct ImplicitShape
@@ -252,6 +273,10 @@ ImplicitShape ImplicitShapeOf(int shape)
       return { { -0.35, 0.35, -0.1, 0.1, -0.27, 1.2 }, 1.5 };
     case vtkSampleShapeSource::FEET:
       return { { -0.42, 0.42, -0.21, 0.37, -0.02, 1.82 }, 1.5 };
+    case vtkSampleShapeSource::MUG:
+      return { { -0.37, 0.69, -0.37, 0.37, -0.02, 0.82 }, 1.5 };
+    case vtkSampleShapeSource::CHAIR:
+      return { { -0.27, 0.27, -0.27, 0.27, -0.03, 1.02 }, 1.5 };
     default:
       return { { 0, 0, 0, 0, 0, 0 }, 0.0 };
   }
@@ -266,7 +291,7 @@ vtkSampleShapeSource::vtkSampleShapeSource()
 
 const char* vtkSampleShapeSource::GetShapeName(int shape)
 {
-  return shape >= SPHERE && shape <= FEET ? ShapeNames[shape] : nullptr;
+  return shape >= SPHERE && shape <= CHAIR ? ShapeNames[shape] : nullptr;
 }
 
 bool vtkSampleShapeSource::SetShapeByName(const char* name)
@@ -275,7 +300,7 @@ bool vtkSampleShapeSource::SetShapeByName(const char* name)
   {
     return false;
   }
-  for (int s = SPHERE; s <= FEET; ++s)
+  for (int s = SPHERE; s <= CHAIR; ++s)
   {
     if (std::strcmp(name, ShapeNames[s]) == 0)
     {
@@ -361,6 +386,43 @@ double vtkSampleShapeSource::EvaluateImplicitFunction(int shape, const double x[
       const double legs = SmoothMin(Legs(x, 0.2), feet, 0.05);
       return SmoothMin(PelvisAndTorso(x), legs, 0.08);
     }
+    case MUG:
+    {
+      // An open cup 0.8 high: the points within 0.015 of its profile (the bottom out to
+      // radius 0.3, a quarter circle of radius 0.05, the wall at radius 0.35 up to its round
+      // rim), turned about z, with a handle: a tube of radius 0.025 bent on a circle of radius
+      // 0.15 in the plane y = 0, its inner side flush with the inside of the wall.
+      const double rho = std::hypot(x[0], x[1]);
+      const double z = x[2];
+      double profile = std::min(SegmentDistance(rho, z, 0.0, 0.0, 0.3, 0.0),
+        SegmentDistance(rho, z, 0.35, 0.05, 0.35, 0.8));
+      if (rho >= 0.3 && z <= 0.05)
+      {
+        profile = std::min(profile, std::abs(std::hypot(rho - 0.3, z - 0.05) - 0.05));
+      }
+      const double cup = profile - 0.015;
+      const double handleX = x[0] - 0.515, handleZ = x[2] - 0.42;
+      const double handle = std::hypot(std::hypot(handleX, handleZ) - 0.15, x[1]) - 0.025;
+      return SmoothMin(cup, handle, 0.04);
+    }
+    case CHAIR:
+    {
+      // A seat (0.5 x 0.5 x 0.05) 0.45 above the floor on four legs of radius 0.022, and a
+      // backrest 0.04 thick, all with rounded edges.
+      const double seatCentre[3] = { 0.0, 0.0, 0.455 }, seatHalf[3] = { 0.23, 0.23, 0.005 };
+      double chair = RoundedBox(x, seatCentre, seatHalf, 0.02);
+      const double backCentre[3] = { 0.0, -0.23, 0.72 }, backHalf[3] = { 0.23, 0.0, 0.27 };
+      chair = SmoothMin(chair, RoundedBox(x, backCentre, backHalf, 0.02), 0.04);
+      for (const double lx : { -0.21, 0.21 })
+      {
+        for (const double ly : { -0.21, 0.21 })
+        {
+          const double foot[3] = { lx, ly, 0.022 }, top[3] = { lx, ly, 0.45 };
+          chair = SmoothMin(chair, Capsule(x, foot, top, 0.022), 0.04);
+        }
+      }
+      return chair;
+    }
     default:
       return std::numeric_limits<double>::quiet_NaN();
   }
@@ -420,6 +482,8 @@ int vtkSampleShapeSource::RequestData(
     case FIN:
     case HAND:
     case FEET:
+    case MUG:
+    case CHAIR:
     {
       // Sample on a grid with a margin of three cells beyond the shape's box, so the contour
       // closes inside the grid.

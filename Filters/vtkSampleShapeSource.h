@@ -34,14 +34,17 @@
  *   0.03 apart, and a thumb.
  * - FEET: TWO_LEGS on shorter legs standing on two feet, whose soles at z = 0 no view from
  *   above sees.
+ * - MUG: an open cup (radius 0.35, 0.8 high, wall and bottom 0.03 thick, a round rim) with a
+ *   handle, a tube of radius 0.025: a thin wall whose inside few views see.
+ * - CHAIR: a seat 0.45 above the floor on four legs of radius 0.022, and a thin backrest.
  *
- * TWO_LEGS, EARED_HEAD, FIN, HAND and FEET are each the zero set of
- * EvaluateImplicitFunction(), a smooth union (polynomial smooth minimum) of capsules, flat
- * stadiums thickened with a round rim and flattened capsules or, for FIN, the distance to an
- * arc of a circle turned about z,
- * sampled on a grid of spacing 2.4 / Resolution (TWO_LEGS, FEET) or 1.5 / Resolution (the
- * thin shapes) and contoured by vtkFlyingEdges3D (93,804 triangles for TWO_LEGS by default);
- * normals are the normalised gradient of the function at each vertex.
+ * The implicit shapes (TWO_LEGS and the thin ones) are each the zero set of
+ * EvaluateImplicitFunction(): a smooth union (polynomial smooth minimum) of capsules, flat
+ * stadiums thickened with a round rim, flattened capsules and rounded boxes, or the points
+ * within a distance of a profile curve turned about z (FIN, MUG). They are sampled on a grid of
+ * spacing 2.4 / Resolution (TWO_LEGS) or 1.5 / Resolution (the others) and contoured by
+ * vtkFlyingEdges3D (93,804 triangles for TWO_LEGS by default); normals are the normalised
+ * gradient of the function at each vertex.
  *
  * The sphere, torus and trefoil vertices lie on the exact surface; at the default Resolution
  * their faceting error (largest distance of a triangle from the surface) is below 0.005 % of
@@ -78,14 +81,16 @@ public:
     EARED_HEAD = 4,
     FIN = 5,
     HAND = 6,
-    FEET = 7
+    FEET = 7,
+    MUG = 8,
+    CHAIR = 9
   };
 
   ///@{
   /**
    * Which shape to produce. Default SPHERE; one of the Shapes values.
    */
-  vtkSetClampMacro(Shape, int, SPHERE, FEET);
+  vtkSetClampMacro(Shape, int, SPHERE, CHAIR);
   vtkGetMacro(Shape, int);
   void SetShapeToSphere() { this->SetShape(SPHERE); }
   void SetShapeToTorus() { this->SetShape(TORUS); }
@@ -95,11 +100,13 @@ public:
   void SetShapeToFin() { this->SetShape(FIN); }
   void SetShapeToHand() { this->SetShape(HAND); }
   void SetShapeToFeet() { this->SetShape(FEET); }
+  void SetShapeToMug() { this->SetShape(MUG); }
+  void SetShapeToChair() { this->SetShape(CHAIR); }
   ///@}
 
   /**
    * Short name of a shape: "sphere", "torus", "trefoil", "twolegs", "earedhead", "fin", "hand",
-   * "feet"; nullptr for any other value.
+   * "feet", "mug", "chair"; nullptr for any other value.
    */
   static const char* GetShapeName(int shape);
 
@@ -119,8 +126,8 @@ public:
   ///@}
 
   /**
-   * Whether `shape` is the zero set of an implicit function (TWO_LEGS, EARED_HEAD, FIN, HAND,
-   * FEET), contoured from a grid.
+   * Whether `shape` is the zero set of an implicit function (TWO_LEGS and the shapes with thin
+   * parts), contoured from a grid.
    */
   static bool IsImplicitShape(int shape);
 

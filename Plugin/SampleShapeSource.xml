@@ -5,8 +5,9 @@
         Closed, outward-oriented triangle meshes for trying the consolidation filters: a unit
         sphere, a torus, a trefoil-knot tube (smooth and self-occluding), a two-legged body
         (the paper's crotch case), and shapes with thin parts and unseen undersides: a head with
-        two thin ears, a thin curved fin with a free rim, a hand with fingers, and the two-legged
-        body standing on feet whose soles no view sees. Feed one to Virtual Scanner for a scan whose true surface is known.
+        two thin ears, a thin curved fin with a free rim, a hand with fingers, the two-legged
+        body standing on feet whose soles no view sees, a mug with a handle and a chair with thin
+        legs. Feed one to Virtual Scanner for a scan whose true surface is known.
       </Documentation>
       <IntVectorProperty name="Shape" command="SetShape" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -18,6 +19,8 @@
           <Entry value="5" text="Fin"/>
           <Entry value="6" text="Hand"/>
           <Entry value="7" text="Feet"/>
+          <Entry value="8" text="Mug"/>
+          <Entry value="9" text="Chair"/>
         </EnumerationDomain>
         <Documentation>Which shape to generate.</Documentation>
       </IntVectorProperty>

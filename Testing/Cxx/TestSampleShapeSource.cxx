@@ -195,12 +195,14 @@ TEST(SampleShapeSource, Names)
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::FIN), "fin");
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::HAND), "hand");
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::FEET), "feet");
-  EXPECT_EQ(vtkSampleShapeSource::GetShapeName(8), nullptr);
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::MUG), "mug");
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::CHAIR), "chair");
+  EXPECT_EQ(vtkSampleShapeSource::GetShapeName(10), nullptr);
   EXPECT_EQ(vtkSampleShapeSource::GetShapeName(-1), nullptr);
   vtkNew<vtkSampleShapeSource> source;
   EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::SPHERE);
   EXPECT_EQ(source->GetResolution(), 256);
-  for (int s = 0; s < 8; ++s)
+  for (int s = 0; s < 10; ++s)
   {
     EXPECT_TRUE(source->SetShapeByName(vtkSampleShapeSource::GetShapeName(s)));
     EXPECT_EQ(source->GetShape(), s);
@@ -211,7 +213,7 @@ TEST(SampleShapeSource, Names)
   EXPECT_FALSE(source->SetShapeByName("cube"));
   EXPECT_FALSE(source->SetShapeByName("Sphere"));
   EXPECT_FALSE(source->SetShapeByName(nullptr));
-  EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::FEET);
+  EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::CHAIR);
 }
 
 TEST(SampleShapeSource, Sphere)
@@ -395,11 +397,14 @@ TEST(SampleShapeSource, ResolutionAndDeterminism)
 }
 
 // The shapes with thin parts: closed, one piece, oriented, on their implicit surface, of the
-// documented size, with the thin parts as thin as documented.
+// documented size, with the thin parts as thin as documented (the ears, the fin, the mug's
+// wall, the chair's legs; no surface between two fingers; the soles and the chair's feet on the
+// floor).
 TEST(SampleShapeSource, ThinParts)
 {
-  for (const int shape : { vtkSampleShapeSource::EARED_HEAD, vtkSampleShapeSource::FIN,
-         vtkSampleShapeSource::HAND, vtkSampleShapeSource::FEET })
+  for (const int shape :
+    { vtkSampleShapeSource::EARED_HEAD, vtkSampleShapeSource::FIN, vtkSampleShapeSource::HAND,
+      vtkSampleShapeSource::FEET, vtkSampleShapeSource::MUG, vtkSampleShapeSource::CHAIR })
   {
     SCOPED_TRACE(vtkSampleShapeSource::GetShapeName(shape));
     auto pd = Generate(shape);
@@ -408,7 +413,8 @@ TEST(SampleShapeSource, ThinParts)
               << " triangles, diagonal " << mesh.Diagonal << "\n";
     EXPECT_GE(mesh.Triangles.size(), 30000u);
     EXPECT_LE(mesh.Triangles.size(), 600000u);
-    CheckClosedOriented(pd, mesh, 2);
+    // The mug's handle makes a hole through it (genus 1); the others are spheres topologically.
+    CheckClosedOriented(pd, mesh, shape == vtkSampleShapeSource::MUG ? 0 : 2);
     // The largest faceting is at the thinnest rims and the webs between fingers and palm.
     CheckImplicitSurface(shape, mesh, 5e-4);
     double b[6];
@@ -432,6 +438,22 @@ TEST(SampleShapeSource, ThinParts)
           thin = std::max(thin, 2.0 * std::abs(Norm(p) - 1.0));
           ++count;
           break;
+        case vtkSampleShapeSource::MUG:
+          // The wall, away from the handle and the bottom.
+          if (p[2] > 0.2 && p[2] < 0.7 && std::abs(p[1]) > 0.1)
+          {
+            thin = std::max(thin, 2.0 * std::abs(std::hypot(p[0], p[1]) - 0.35));
+            ++count;
+          }
+          break;
+        case vtkSampleShapeSource::CHAIR:
+          // The legs, below the seat.
+          if (p[2] > 0.1 && p[2] < 0.35)
+          {
+            thin = std::max(thin, 2.0 * std::hypot(std::abs(p[0]) - 0.21, std::abs(p[1]) - 0.21));
+            ++count;
+          }
+          break;
         case vtkSampleShapeSource::HAND:
           // Between two fingers (x = -0.2, midway between the first two) at z = 0.8: no surface.
           count += p[2] > 0.75 && p[2] < 0.85 && std::abs(p[0] + 0.2) < 0.01;
@@ -451,6 +473,16 @@ TEST(SampleShapeSource, ThinParts)
       case vtkSampleShapeSource::FIN:
         EXPECT_NEAR(thin, 0.03, 0.002);
         EXPECT_NEAR(b[1], std::sin(M_PI / 3.0) + 0.015, 0.005);
+        break;
+      case vtkSampleShapeSource::MUG:
+        EXPECT_NEAR(thin, 0.03, 0.002);
+        EXPECT_NEAR(b[5], 0.815, 0.002);
+        EXPECT_GT(count, 5000u);
+        break;
+      case vtkSampleShapeSource::CHAIR:
+        EXPECT_NEAR(thin, 0.044, 0.002);
+        EXPECT_NEAR(b[4], 0.0, 0.002);
+        EXPECT_GT(count, 1000u);
         break;
       case vtkSampleShapeSource::HAND:
         EXPECT_EQ(count, 0u);
