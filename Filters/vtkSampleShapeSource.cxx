@@ -230,6 +230,17 @@ double PelvisAndTorso(const double x[3])
     ScaledCapsule(x, torsoScale, torso0, torso1, 0.25), 0.1);
 }
 
+// A flat stadium in the plane y = 0 (the points of that plane within `radius` of the segment
+// from a to b, both with y = 0), thickened to 2 `halfThickness` with a round rim: the distance to
+// the stadium less the half thickness.
+double ThickStadium(
+  const double x[3], const double a[3], const double b[3], double radius, double halfThickness)
+{
+  const double inPlane[3] = { x[0], 0.0, x[2] };
+  const double outside = std::max(Capsule(inPlane, a, b, radius), 0.0);
+  return std::hypot(outside, x[1]) - halfThickness;
+}
+
 // A box of half sizes `half` about `centre` with its edges and corners rounded by `radius`
 // (beyond the half sizes): the exact distance outside, and a lower bound inside.
 double RoundedBox(const double p[3], const double centre[3], const double half[3], double radius)
@@ -326,18 +337,14 @@ double vtkSampleShapeSource::EvaluateImplicitFunction(int shape, const double x[
     case EARED_HEAD:
     {
       // A head (a sphere of radius 0.42 at z = 0.48) with two ears rising outward from inside
-      // it: flat stadiums in the plane y = 0 (segments with a radius of 0.12 in that plane),
-      // thickened to 0.029 (1.5 % of the diagonal) with a round rim, the distance to the
-      // stadium less half the thickness.
+      // it: stadiums of radius 0.12 thickened to 0.029 (1.5 % of the diagonal).
       const double head0[3] = { 0.0, 0.0, 0.48 };
       const double head = Capsule(x, head0, head0, 0.42);
       double ears = std::numeric_limits<double>::infinity();
       for (const double side : { -1.0, 1.0 })
       {
         const double ear0[3] = { 0.12 * side, 0.0, 0.75 }, ear1[3] = { 0.33 * side, 0.0, 1.45 };
-        const double inPlane[3] = { x[0], 0.0, x[2] };
-        const double outside = std::max(Capsule(inPlane, ear0, ear1, 0.12), 0.0);
-        ears = std::min(ears, std::hypot(outside, x[1]) - 0.0145);
+        ears = std::min(ears, ThickStadium(x, ear0, ear1, 0.12, 0.0145));
       }
       return SmoothMin(head, ears, 0.04);
     }
@@ -355,13 +362,10 @@ double vtkSampleShapeSource::EvaluateImplicitFunction(int shape, const double x[
     }
     case HAND:
     {
-      // A palm 0.175 thick (a flat stadium in the plane y = 0, thickened with a round rim, as
-      // the ears of EARED_HEAD) with four fingers of radius 0.045, 0.03 apart, and a thumb of
-      // radius 0.05 to the side.
+      // A palm 0.175 thick (a thickened stadium) with four fingers of radius 0.045, 0.03
+      // apart, and a thumb of radius 0.05 to the side.
       const double palm0[3] = { -0.08, 0.0, 0.0 }, palm1[3] = { -0.08, 0.0, 0.4 };
-      const double inPlane[3] = { x[0], 0.0, x[2] };
-      const double outside = std::max(Capsule(inPlane, palm0, palm1, 0.1625), 0.0);
-      double hand = std::hypot(outside, x[1]) - 0.0875;
+      double hand = ThickStadium(x, palm0, palm1, 0.1625, 0.0875);
       const double fingerX[4] = { -0.26, -0.14, -0.02, 0.1 };
       const double fingerTop[4] = { 0.95, 1.1, 1.15, 1.02 };
       for (int f = 0; f < 4; ++f)
