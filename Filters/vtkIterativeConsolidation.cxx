@@ -12,6 +12,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkInterpolatoryUpsampling.h"
+#include "vtkMath.h"
 #include "vtkMeanShiftOutlierRemoval.h"
 #include "vtkObjectFactory.h"
 #include "vtkOrientedNormalEstimation.h"
@@ -30,6 +31,7 @@
 #include "Kernels/BucketedPoints.h"
 #include "Kernels/PCANormal.h"
 #include "Kernels/Statistics.h"
+#include "Kernels/Surround.h"
 #include "Kernels/WLOP.h"
 
 #include <algorithm>
@@ -289,13 +291,6 @@ vtkSmartPointer<vtkPolyData> Extract(vtkPolyData* set, const std::vector<unsigne
   return kept;
 }
 
-// The points of `set` (with their point data) within `reach` of a scanned point.
-vtkSmartPointer<vtkPolyData> KeepWithinReach(
-  vtkPolyData* set, const ScannedPoints& scanned, double reach)
-{
-  return Extract(set, WithinReach(set, scanned, reach));
-}
-
 // A point of P with fewer than IsolationCount points (itself included) within IsolationFactor x
 // KNearestStartingRadius(IsolationNeighbors) (1.25 x the median distance to the 8th nearest point)
 // is an isolated stray sample: a surface point has about 200 there, so a region loses points only
@@ -343,21 +338,131 @@ vtkSmartPointer<vtkPolyData> RemoveIsolated(vtkPolyData* points, vtkIdType& remo
   return kept;
 }
 
-// `moved` (the repulsion's output, in the order of `before`) with every particle carried beyond
-// `reach` of a scanned point put back where it was in `before`.
-void HoldWithinReach(
-  vtkPolyData* moved, vtkPolyData* before, const ScannedPoints& scanned, double reach)
+// `moved` (the repulsion's output, in the order of `before`) with every particle whose flag in
+// `keep` is 0 put back where it was in `before`.
+void HoldBack(vtkPolyData* moved, vtkPolyData* before, const std::vector<unsigned char>& keep)
 {
-  const std::vector<unsigned char> inside = WithinReach(moved, scanned, reach);
   const vtkSmartPointer<vtkPoints> xyz = vtkPointCloudUtilities::CopyAsDouble(moved->GetPoints());
   for (vtkIdType i = 0; i < moved->GetNumberOfPoints(); ++i)
   {
-    if (!inside[i])
+    if (!keep[i])
     {
       xyz->SetPoint(i, before->GetPoint(i));
     }
   }
   moved->SetPoints(xyz);
+}
+
+// Growth only where data bound it (docs/ALGORITHM.md "Growth only where data bound it"). A point
+// farther than SupportDistance x h from the scan is extrapolated; it is kept only where the
+// particles on the data (those within SupportDistance x h of the scan) surround it on its tangent
+// plane within SurroundRadius x h (Kernels/Surround.h): within SurroundElevation of the plane,
+// with normals within SurroundNormalAngle of its own, leaving no empty arc wider than
+// SurroundEmptyAngle. A hole or a band that the reach lets the loop fill (up to 2 x ReachFactor x
+// h wide) has its rims all around its fill within the radius; a front past a free rim has the
+// data behind it only (an empty arc of half the circle), and the other sheet of a thin part lies
+// below the plane with its normals the other way.
+constexpr double SupportDistance = 0.25;
+constexpr double SurroundRadius = 8.0;
+constexpr double SurroundElevation = 45.0; // degrees
+constexpr double SurroundNormalAngle = 60.0;
+constexpr double SurroundEmptyAngle = 160.0;
+
+// The particles on the data (see SupportDistance) in a grid, with their unit normals in its order.
+struct DataParticles
+{
+  pcc::BucketedPoints Grid;
+  std::vector<double> Normals;
+};
+
+// The point normals of `set` ("Normals" or the active normals), or null.
+vtkDataArray* NormalsOf(vtkPolyData* set)
+{
+  vtkDataArray* normals = set->GetPointData()->GetNormals();
+  if (!normals)
+  {
+    normals = set->GetPointData()->GetArray("Normals");
+  }
+  return normals && normals->GetNumberOfComponents() == 3 ? normals : nullptr;
+}
+
+DataParticles MakeDataParticles(vtkPolyData* particles, const ScannedPoints& scanned, double h)
+{
+  vtkDataArray* normals = NormalsOf(particles);
+  const std::vector<unsigned char> onData = WithinReach(particles, scanned, SupportDistance * h);
+  std::vector<double> xyz;
+  std::vector<double> unit;
+  for (vtkIdType i = 0; normals && i < particles->GetNumberOfPoints(); ++i)
+  {
+    double n[3];
+    normals->GetTuple(i, n);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (onData[i] && length > 0.0)
+    {
+      double x[3];
+      particles->GetPoint(i, x);
+      xyz.insert(xyz.end(), x, x + 3);
+      unit.insert(unit.end(), { n[0] / length, n[1] / length, n[2] / length });
+    }
+  }
+  DataParticles data;
+  data.Grid = vtkPointCloudUtilities::BucketPoints(xyz, 0.25 * SurroundRadius * h);
+  data.Normals.resize(unit.size());
+  for (std::size_t s = 0; s < data.Grid.Ids.size(); ++s)
+  {
+    std::copy_n(&unit[3 * data.Grid.Ids[s]], 3, &data.Normals[3 * s]);
+  }
+  return data;
+}
+
+// For each point of `set`: 1 where it lies within `reach` of the scan (no bound where `reach` is
+// 0) and is on the data or surrounded by the data particles (see SupportDistance), else 0. A
+// point without a normal counts as on the data.
+std::vector<unsigned char> Supported(
+  vtkPolyData* set, const ScannedPoints& scanned, const DataParticles& data, double h, double reach)
+{
+  vtkDataArray* normals = NormalsOf(set);
+  pcc::SurroundOptions options;
+  options.Radius = SurroundRadius * h;
+  options.MaxElevationTan = std::tan(vtkMath::RadiansFromDegrees(SurroundElevation));
+  options.MinNormalDot = std::cos(vtkMath::RadiansFromDegrees(SurroundNormalAngle));
+  options.MaxEmptyAngle = vtkMath::RadiansFromDegrees(SurroundEmptyAngle);
+  std::vector<unsigned char> supported(static_cast<std::size_t>(set->GetNumberOfPoints()), 0);
+  vtkPointCloudUtilities::For(0, set->GetNumberOfPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      double x[3];
+      double n[3];
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        set->GetPoint(i, x);
+        const double d2 = scanned.Distance2(x, reach > 0.0 ? reach : SurroundRadius * h);
+        if (reach > 0.0 && d2 > reach * reach)
+        {
+          continue;
+        }
+        const double near = SupportDistance * h;
+        if (d2 <= near * near || !normals)
+        {
+          supported[i] = 1;
+          continue;
+        }
+        normals->GetTuple(i, n);
+        const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (!(length > 0.0))
+        {
+          supported[i] = 1;
+          continue;
+        }
+        for (double& c : n)
+        {
+          c /= length;
+        }
+        supported[i] =
+          pcc::Surrounded(x, n, data.Grid.Near(x, options.Radius), data.Normals.data(), options);
+      }
+    });
+  return supported;
 }
 
 // The fits of the repulsion weigh a particle by exp(-(d / (ConfidenceScale h))^2), d its distance
@@ -841,13 +946,11 @@ int vtkIterativeConsolidation::RequestData(
       }
       auto moved = Keep(repulsion->GetOutput());
       moved->GetPointData()->RemoveArray("Confidence");
-      // The loop cannot tell a hole from a real (open) border, and extends both every pass:
-      // the reach bounds how far. A particle carried past it goes back rather than away, so the
-      // border keeps its particles and the fronts stop once the band within the reach is full.
-      if (reach > 0.0)
-      {
-        HoldWithinReach(moved, particles, scanned, reach);
-      }
+      // A particle carried past the reach, or off the data where the data do not surround it
+      // (see SupportDistance), goes back rather than away: a free border keeps its particles,
+      // and a hole's fronts stop once the band within the reach is full.
+      const DataParticles data = MakeDataParticles(moved, scanned, h);
+      HoldBack(moved, particles, Supported(moved, scanned, data, h, reach));
       particles = moved;
       lap(REPULSION_STAGE);
     }
@@ -866,12 +969,11 @@ int vtkIterativeConsolidation::RequestData(
     }
     lap(UPSAMPLING_STAGE);
 
-    // 6. Merge into P what lies in its gaps, within the reach of the scanned points.
-    vtkSmartPointer<vtkPolyData> candidates = upsampling->GetOutput();
-    if (reach > 0.0)
-    {
-      candidates = KeepWithinReach(candidates, scanned, reach);
-    }
+    // 6. Merge into P what lies in its gaps, within the reach of the scanned points and
+    // supported by the data (see SupportDistance).
+    vtkPolyData* upsampled = upsampling->GetOutput();
+    const vtkSmartPointer<vtkPolyData> candidates = Extract(
+      upsampled, Supported(upsampled, scanned, MakeDataParticles(particles, scanned, h), h, reach));
     vtkNew<vtkConsolidationSelection> merge;
     merge->SetModeToMergeNew();
     merge->SetInputData(0, points);

@@ -25,6 +25,7 @@ set(pcc_tests
   TestPointTriangleDistance
   TestSampleShapeSource
   TestStatistics
+  TestSurround
   TestVirtualScanner
   TestWLOPFilter)
 foreach (test IN LISTS pcc_tests)

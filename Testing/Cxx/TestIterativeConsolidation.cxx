@@ -279,7 +279,38 @@ double BeyondBorder(vtkPolyData* set)
   return beyond;
 }
 
-TEST(IterativeConsolidation, OpenSheetGrowsNoFartherThanTheReach)
+// A thin curved fin with a free rim, two views, 2 % outliers: past the rim the data lie on one
+// side only, so the fronts do not grow flaps off it (SurroundEmptyAngle). The targets for
+// thin parts: residue <= 0.1 % and no more than 0.05 points above the run without the
+// repulsion, accuracy mean <= 0.05 % of the diagonal. Measured (seed 3): see the printed line;
+// before the growth was bounded by the data, the fin's two-view scan (seed 1) came out with
+// residue 19.6 % and accuracy mean 0.41 % (docs/JOURNAL.md).
+TEST(IterativeConsolidation, ThinFinGrowsNoFlaps)
+{
+  const Scan scan = MakeScan("fin", 60000, 0.02);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  ErrorCounter errors(consolidation);
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  const auto q = Evaluate(consolidation->GetOutput(), scan);
+  Print("fin      ", q);
+  consolidation->EnableRepulsionOff();
+  consolidation->Update();
+  EXPECT_EQ(errors.Count, 0);
+  const auto still = Evaluate(consolidation->GetOutput(), scan);
+  Print("fin norep", still);
+  EXPECT_LE(q->GetOutlierResidue(), 0.001);
+  EXPECT_LE(q->GetOutlierResidue(), still->GetOutlierResidue() + 0.0005);
+  EXPECT_LE(q->GetAccuracyMean(), 0.0005);
+}
+
+// A scanned sheet whose data simply end (a true border): its particles stay on the data, since
+// past the border the data lie on one side only (SurroundEmptyAngle), with the reach and
+// without it. Measured (seed 4): the consolidated output reaches 0.23 h past the border with and
+// without the reach; before the growth was bounded by the data it reached 1.5 h (the reach),
+// and 3 x the reach without one, still growing in the last pass.
+TEST(IterativeConsolidation, OpenSheetStaysWhereItsDataEnd)
 {
   vtkNew<vtkVirtualScanner> scanner;
   scanner->SetInputData(MakeSheet());
@@ -289,35 +320,30 @@ TEST(IterativeConsolidation, OpenSheetGrowsNoFartherThanTheReach)
   scanner->SetRandomSeed(4);
   scanner->Update();
   ASSERT_GT(scanner->GetOutput()->GetNumberOfPoints(), 25000);
+  const double scanned = BeyondBorder(scanner->GetOutput());
 
   vtkNew<vtkIterativeConsolidation> consolidation;
   consolidation->SetInputData(scanner->GetOutput());
   ErrorCounter errors(consolidation);
   ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
-  consolidation->Update();
-  EXPECT_EQ(errors.Count, 0);
-  EXPECT_EQ(warnings.Count, 0) << "the front stops: no runaway warning";
-  EXPECT_LT(
-    consolidation->GetNumberOfIterationsRun(), consolidation->GetMaximumNumberOfIterations());
-  const double h = consolidation->GetComputedSupportRadius();
-  const double reach = consolidation->GetReachFactor() * h;
-  ASSERT_GT(reach, 0.0) << "the default bounds the reach";
-  const double consolidated = BeyondBorder(consolidation->GetOutput());
-  const double particles = BeyondBorder(consolidation->GetOutput(1));
-  std::cout << "h " << h << ", reach " << reach << ", passes "
-            << consolidation->GetNumberOfIterationsRun() << ", beyond the border: consolidated "
-            << consolidated << ", particles " << particles << "\n";
-  EXPECT_LE(particles, reach + 0.05 * h);
-  EXPECT_LE(consolidated, reach + 0.25 * h);
-  EXPECT_GT(consolidated, 0.0) << "the border is extrapolated a little (it cannot tell a hole)";
-
-  // The same scan without the reach: the border runs away (the test above can fail), still
-  // growing in the last pass, and the user is warned.
-  consolidation->SetReachFactor(0.0);
-  consolidation->Update();
-  EXPECT_EQ(errors.Count, 0);
-  EXPECT_GT(BeyondBorder(consolidation->GetOutput()), 3 * reach);
-  EXPECT_EQ(warnings.Count, 1) << "the runaway warning";
+  for (const double reachFactor : { consolidation->GetReachFactor(), 0.0 })
+  {
+    consolidation->SetReachFactor(reachFactor);
+    consolidation->Update();
+    EXPECT_EQ(errors.Count, 0);
+    EXPECT_EQ(warnings.Count, 0) << "the front stops: no runaway warning";
+    EXPECT_LT(
+      consolidation->GetNumberOfIterationsRun(), consolidation->GetMaximumNumberOfIterations());
+    const double h = consolidation->GetComputedSupportRadius();
+    const double consolidated = BeyondBorder(consolidation->GetOutput());
+    const double particles = BeyondBorder(consolidation->GetOutput(1));
+    std::cout << "reach factor " << reachFactor << ", h " << h << ", passes "
+              << consolidation->GetNumberOfIterationsRun() << ", beyond the border: scanned "
+              << scanned << ", consolidated " << consolidated << ", particles " << particles
+              << "\n";
+    EXPECT_LE(particles, 0.3 * h);
+    EXPECT_LE(consolidated, 0.3 * h);
+  }
 }
 
 // A later pass adds the points merged in the pass before as particles, and many of them are
