@@ -20,12 +20,16 @@
  *    which stays right at the open edge of the scanned patch);
  * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion,
  *    QUADRIC_FIT, two projections a step), which extrapolates the surface into the regions the
- *    scanner missed, no farther than ReachFactor x h from a scanned point (a particle carried
- *    farther stays where it was); its fits weigh each particle by its "Confidence",
+ *    scanner missed, no farther than ReachFactor x h from a scanned point, and off the data (farther
+ *    than h/4 from the scan) only where the particles on the data surround it (within 8h on its
+ *    tangent plane, no empty arc wider than 160 degrees: a hole's rims lie all around its fill, a
+ *    free rim or a sheet's border has the data on one side only); a particle carried elsewhere
+ *    stays where it was; its fits weigh each particle by its "Confidence",
  *    exp(-(d / (h/5))^2) with d its distance to the scan, so that a front extrapolates from the
  *    scanned surface rather than from the fronts of earlier passes;
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
- * 6. merge: every up-sampled point within ReachFactor x h of a scanned point and with no point of
+ * 6. merge: every up-sampled point within ReachFactor x h of a scanned point, on the data or
+ *    surrounded by it as in step 4, and with no point of
  *    P within h/3 (the paper's L_pnt/2 is always smaller: docs/ALGORITHM.md) joins P
  *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
  * It stops when a pass merges nothing or fewer than StopFraction x |particles| points, or after
@@ -165,10 +169,10 @@ public:
   /**
    * Reach of the extrapolation: a particle the repulsion carries, or a point the loop merges,
    * must lie within ReachFactor x h of a scanned point (an input inlier); a particle carried
-   * farther stays where it was before that pass's repulsion. It bounds the growth of an open
-   * border (a scanned sheet's edge is not a hole: without it the repulsion extends it every pass)
-   * to about ReachFactor x h, and so the widest hole the loop can fill to about 2 x ReachFactor
-   * x h (docs/ALGORITHM.md, "The loop", for the measurements behind the default). 0: no bound.
+   * farther stays where it was before that pass's repulsion. It bounds the widest hole the loop
+   * can fill to about 2 x ReachFactor x h (docs/ALGORITHM.md, "The loop", for the measurements
+   * behind the default); an open border does not grow with it, since the data lie on one side of
+   * it only (docs/ALGORITHM.md, "Growth only where data bound it"). 0: no bound.
    * Default 1.5, range [0, 100].
    */
   vtkSetClampMacro(ReachFactor, double, 0.0, 100.0);

@@ -280,7 +280,7 @@ def frozen_case(name, surface, views, query, camera):
 
 
 def frozen():
-    say("--- frozen (the paper's Fig. 12): an open border grows outwards unless Frozen")
+    say("--- frozen (the paper's Fig. 12): an open border stays where its data end, Frozen or not")
     # A square sheet 1 x 0.6 seen from one side: its border is open, and the repulsion carries
     # the particles on past it, pass after pass.
     sheet = Triangulate(Input=Plane(Origin=[-0.5, 0.0, -0.3], Point1=[0.5, 0.0, -0.3],
