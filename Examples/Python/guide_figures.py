@@ -4,7 +4,7 @@
                                                         [--only NAME ...]
 
 Each figure is a grid of small panels, one render view each, joined into one PNG
-(<out>/guide-<name>.png; names: before-after, passes, outliers, frozen). The quality figures of
+(<out>/guide-<name>.png; names: before-after, passes, outliers, thin-parts, frozen). The quality figures of
 every panel (Point Cloud Quality against the true surface) are printed and written next to it
 (<out>/guide-<name>.txt), so the numbers in the guide can be checked against the pictures.
 Deterministic: fixed seeds, the same points on every run. The plugin is PV_PLUGIN_PATH's
@@ -22,7 +22,7 @@ from vtkmodules.vtkFiltersCore import vtkImageAppend
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkImagingCore import vtkImageConstantPad
 
-FIGURES = ("before-after", "passes", "outliers", "frozen")
+FIGURES = ("before-after", "passes", "outliers", "thin-parts", "frozen")
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--plugin", help="path of PointCloudConsolidationPlugin.so")
 here = os.path.dirname(os.path.abspath(__file__))
@@ -251,6 +251,27 @@ def outliers():
     save_grid("outliers", [top, bottom])
 
 
+def thin_parts():
+    say("--- thin-parts: eared head and fin, 2 views, 100k points, 2 % outliers, noise 0.2 %")
+    rows = []
+    for name, shape, camera in (("eared head", "Eared head", ([1.0, -0.7, 0.35], [0.0, 0.0, 1.0])),
+                                ("fin", "Fin", ([1.0, -0.35, -0.25], [0.0, 0.0, 1.0]))):
+        surface = SampleShape(Shape=shape)
+        scan = VirtualScanner(Input=surface, NumberOfViews=2, TargetNumberOfPoints=100000,
+                              DepthNoise=0.002, OutlierFraction=0.02, RandomSeed=1)
+        describe("%s: raw scan" % name, scan, surface, scan)
+        row = [panel([(scan, ("IsOutlier", [GREY, RED, RED]))], "%s: raw scan" % name, camera,
+                     (260, 260), 1.2, surface)]
+        for label, repulsion in (("no repulsion", 0), ("consolidated", 1)):
+            result = IterativeConsolidation(Input=scan, EnableRepulsion=repulsion)
+            timed(result)
+            describe("%s, %s" % (name, label), result, surface, scan)
+            row.append(panel([(result, BLUE)], label, camera, (260, 260), 1.2, surface))
+            Delete(result)
+        rows.append(row)
+    save_grid("thin-parts", rows)
+
+
 def frozen_case(name, surface, views, query, camera):
     """One row: the scan with the selected points black, consolidated without and with Frozen."""
     scan = VirtualScanner(Input=surface, NumberOfViews=views, TargetNumberOfPoints=30000,
@@ -281,8 +302,8 @@ def frozen_case(name, surface, views, query, camera):
 
 def frozen():
     say("--- frozen (the paper's Fig. 12): an open border stays where its data end, Frozen or not")
-    # A square sheet 1 x 0.6 seen from one side: its border is open, and the repulsion carries
-    # the particles on past it, pass after pass.
+    # A square sheet 1 x 0.6 seen from one side: its border is open, and the data lie on one
+    # side of it only, so the particles stay on the data there.
     sheet = Triangulate(Input=Plane(Origin=[-0.5, 0.0, -0.3], Point1=[0.5, 0.0, -0.3],
                                     Point2=[-0.5, 0.0, 0.3], XResolution=100, YResolution=60))
     save_grid("frozen", [
@@ -291,7 +312,7 @@ def frozen():
 
 
 for name, make in (("before-after", before_after), ("passes", passes), ("outliers", outliers),
-                   ("frozen", frozen)):
+                   ("thin-parts", thin_parts), ("frozen", frozen)):
     if not args.only or name in args.only:
         del report[:]
         make()
