@@ -250,6 +250,52 @@ struct ScannedPoints
   {
     return this->Distance2(x, radius) <= radius * radius;
   }
+
+  /// Each scanned point's side: the normal of the nearest of `particles` (in grid order).
+  void Orient(vtkPolyData* particles)
+  {
+    vtkDataArray* normals = particles->GetPointData()->GetNormals();
+    if (!normals || normals->GetNumberOfComponents() != 3)
+    {
+      return;
+    }
+    const vtkSmartPointer<vtkStaticPointLocator> locator =
+      vtkPointCloudUtilities::NewLocator(particles);
+    const std::size_t n = this->Grid.Ids.size();
+    this->Normals.resize(3 * n);
+    vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(n),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType s = begin; s < end; ++s)
+        {
+          normals->GetTuple(
+            locator->FindClosestPoint(&this->Grid.Coordinates[3 * s]), &this->Normals[3 * s]);
+        }
+      });
+  }
+
+  /// Whether a scanned point within `radius` of x faces the way of n (any, if not oriented):
+  /// near the rim of a thin part, the scanned points of its other sheet face the other way.
+  bool Facing(const double x[3], const double n[3], double radius) const
+  {
+    if (this->Normals.empty())
+    {
+      return this->Within(x, radius);
+    }
+    const double radius2 = radius * radius;
+    bool facing = false;
+    this->Grid.Near(x, radius)(
+      [&](std::int64_t s, const double* p)
+      {
+        const double* q = &this->Normals[3 * s];
+        facing = facing ||
+          (pcc::detail::Distance2(x, p) <= radius2 &&
+            q[0] * n[0] + q[1] * n[1] + q[2] * n[2] >= 0.0);
+      });
+    return facing;
+  }
+
+  std::vector<double> Normals;
 };
 
 // Whether each point of `set` lies within `reach` of a scanned point.
@@ -389,7 +435,6 @@ vtkDataArray* NormalsOf(vtkPolyData* set)
 DataParticles MakeDataParticles(vtkPolyData* particles, const ScannedPoints& scanned, double h)
 {
   vtkDataArray* normals = NormalsOf(particles);
-  const std::vector<unsigned char> onData = WithinReach(particles, scanned, SupportDistance * h);
   std::vector<double> xyz;
   std::vector<double> unit;
   for (vtkIdType i = 0; normals && i < particles->GetNumberOfPoints(); ++i)
@@ -397,10 +442,10 @@ DataParticles MakeDataParticles(vtkPolyData* particles, const ScannedPoints& sca
     double n[3];
     normals->GetTuple(i, n);
     const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (onData[i] && length > 0.0)
+    double x[3];
+    particles->GetPoint(i, x);
+    if (length > 0.0 && scanned.Facing(x, n, SupportDistance * h))
     {
-      double x[3];
-      particles->GetPoint(i, x);
       xyz.insert(xyz.end(), x, x + 3);
       unit.insert(unit.end(), { n[0] / length, n[1] / length, n[2] / length });
     }
@@ -442,14 +487,14 @@ std::vector<unsigned char> Supported(
           continue;
         }
         const double near = SupportDistance * h;
-        if (d2 <= near * near || !normals)
+        if (!normals)
         {
           supported[i] = 1;
           continue;
         }
         normals->GetTuple(i, n);
         const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        if (!(length > 0.0))
+        if (!(length > 0.0) || (d2 <= near * near && scanned.Facing(x, n, near)))
         {
           supported[i] = 1;
           continue;
@@ -910,6 +955,7 @@ int vtkIterativeConsolidation::RequestData(
     {
       inliers = points->GetNumberOfPoints();
       scanned = ScannedPoints(points, h);
+      scanned.Orient(particles);
       reach = this->ReachFactor * h;
     }
     if (this->CheckAbort())
