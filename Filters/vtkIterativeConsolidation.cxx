@@ -413,6 +413,15 @@ constexpr double SurroundRadius = 8.0;
 constexpr double SurroundElevation = 45.0; // degrees
 constexpr double SurroundNormalAngle = 60.0;
 constexpr double SurroundEmptyAngle = 160.0;
+// And its normal must differ from that of the nearest particle on the data by at most
+// FrontTurnSlack plus the turn of a circle of radius FrontTurnRadius x h over the distance between
+// them (1 radian per h): a flap that bends off the data (the curtains under a chair's seat) turns
+// faster than any surface the particles' h-wide fits hold, while the fill of a band across a
+// tube of radius 1.3 h (the trefoil) turns with the tube. Measured (docs/JOURNAL.md): chair
+// residue 6.1 -> 3.3 % (four views from above), eared head 0.29 -> 0.13 % (two views); with a
+// slack of 20 degrees the trefoil test's completeness fell to 96.9 % (target 97 %).
+constexpr double FrontTurnSlack = 30.0; // degrees
+constexpr double FrontTurnRadius = 1.0;
 
 // The particles on the data (see SupportDistance) in a grid, with their unit normals in its order.
 struct DataParticles
@@ -472,12 +481,14 @@ std::vector<unsigned char> Supported(
   options.MaxElevationTan = std::tan(vtkMath::RadiansFromDegrees(SurroundElevation));
   options.MinNormalDot = std::cos(vtkMath::RadiansFromDegrees(SurroundNormalAngle));
   options.MaxEmptyAngle = vtkMath::RadiansFromDegrees(SurroundEmptyAngle);
+  const double turnSlack = vtkMath::RadiansFromDegrees(FrontTurnSlack);
   std::vector<unsigned char> supported(static_cast<std::size_t>(set->GetNumberOfPoints()), 0);
   vtkPointCloudUtilities::For(0, set->GetNumberOfPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
       double x[3];
       double n[3];
+      std::vector<std::pair<double, std::int64_t>> nearest;
       for (vtkIdType i = begin; i < end; ++i)
       {
         set->GetPoint(i, x);
@@ -502,6 +513,19 @@ std::vector<unsigned char> Supported(
         for (double& c : n)
         {
           c /= length;
+        }
+        // The nearest particle on the data (every surrounded point has one within the radius).
+        data.Grid.NearestSorted(x, 1, options.Radius, nearest);
+        if (nearest.empty() || std::sqrt(nearest[0].first) > options.Radius)
+        {
+          continue;
+        }
+        const double* m = &data.Normals[3 * nearest[0].second];
+        const double turn =
+          std::min(turnSlack + std::sqrt(nearest[0].first) / (FrontTurnRadius * h), vtkMath::Pi());
+        if (m[0] * n[0] + m[1] * n[1] + m[2] * n[2] < std::cos(turn))
+        {
+          continue;
         }
         supported[i] =
           pcc::Surrounded(x, n, data.Grid.Near(x, options.Radius), data.Normals.data(), options);
