@@ -21,10 +21,11 @@
  * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion,
  *    QUADRIC_FIT, two projections a step), which extrapolates the surface into the regions the
  *    scanner missed, no farther than ReachFactor x h from a scanned point, and off the data
- *    (farther than h/4 from the scan) only where the particles on the data surround it (within
- *    8h on its tangent plane, no empty arc wider than 160 degrees: a hole's rims lie all around
- *    its fill, a free rim or a sheet's border has the data on one side only); a particle carried
- *    elsewhere stays where it was; its fits weigh each particle by its "Confidence",
+ *    (farther than h/4 from a scanned point that faces its way) only where the particles on the
+ *    data surround it (within 8h on its tangent plane, no empty arc wider than 160 degrees: a
+ *    hole's rims lie all around its fill, a free rim or a sheet's border has the data on one side
+ *    only) and its normal follows theirs; a particle carried elsewhere stays where it was; its
+ *    fits weigh each particle by its "Confidence",
  *    exp(-(d / (h/5))^2) with d its distance to the scan, so that a front extrapolates from the
  *    scanned surface rather than from the fronts of earlier passes;
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
