@@ -298,23 +298,6 @@ struct ScannedPoints
   std::vector<double> Normals;
 };
 
-// Whether each point of `set` lies within `reach` of a scanned point.
-std::vector<unsigned char> WithinReach(vtkPolyData* set, const ScannedPoints& scanned, double reach)
-{
-  std::vector<unsigned char> inside(static_cast<std::size_t>(set->GetNumberOfPoints()), 0);
-  vtkPointCloudUtilities::For(0, set->GetNumberOfPoints(),
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      double x[3];
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        set->GetPoint(i, x);
-        inside[i] = scanned.Within(x, reach);
-      }
-    });
-  return inside;
-}
-
 // The points of `set` whose flag in `keep` is set, with their point data.
 vtkSmartPointer<vtkPolyData> Extract(vtkPolyData* set, const std::vector<unsigned char>& keep)
 {
