@@ -1078,9 +1078,9 @@ int vtkIterativeConsolidation::RequestData(
       // than about 2h (the trefoil tube: error growing by ~1 % of the diagonal per pass).
       vtkWarningMacro("the holes' fronts still grew in pass "
         << passes << " (" << merged << " points merged): parts thinner than about 2 x h = " << 2 * h
-        << " may have been extrapolated off the surface; use a smaller SupportRadius, "
-           "ReachFactor or ParticleFraction, fewer passes, or freeze the thin parts "
-           "(FrozenArrayName)");
+        << " may have been extrapolated off the surface; make h smaller (a larger "
+           "ParticleFraction or a smaller SupportRadius), use a smaller ReachFactor or fewer "
+           "passes, freeze the thin parts (FrozenArrayName), or turn the repulsion off");
     }
   }
 
