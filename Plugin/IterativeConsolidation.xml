@@ -174,11 +174,10 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>
           How far the hole filling may reach, as a multiple of the support radius: a particle the
-          repulsion carries, or a point merged, stays within this distance of a scanned point. It
-          bounds how far an open border (a scanned sheet's edge, which the method cannot tell from
-          a hole) grows outwards, and so fills holes up to about twice this distance wide. Raise
-          it for wider holes on a closed surface; 0 sets no bound (an open border then grows every
-          pass).
+          repulsion carries, or a point merged, stays within this distance of a scanned point, so
+          holes up to about twice this distance wide fill. Raise it for wider holes on a closed
+          surface; 0 sets no bound. An open border (a scanned sheet's edge, a thin part's rim)
+          does not grow with it: the surface grows off the data only where the data surround it.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -147,8 +147,8 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
   --stop F           stop when a pass merges fewer than F x the particles (default 0.005)
   --wake F           later passes also move the particles within F x h of the points merged
                      in the pass before (default 2; 0: only the particles drawn from them)
-  --reach F          particles and merged points stay within F x h of a scanned point: bounds
-                     an open border's growth, fills holes up to about 2 F h wide (default 1.5)
+  --reach F          particles and merged points stay within F x h of a scanned point: fills
+                     holes up to about 2 F h wide (default 1.5; 0: no bound)
   --frozen NAME      input array whose nonzero points never move (thin features)
   --no-outliers      skip the outlier removal
   --no-repulsion     skip the repulsion (no hole filling: the paper's Fig. 2 top row)
