@@ -29,7 +29,7 @@ namespace
 {
 
 const char* const ShapeNames[] = { "sphere", "torus", "trefoil", "twolegs", "earedhead", "fin",
-  "hand", "feet", "mug", "chair" };
+  "hand", "feet", "mug", "chair", "terrain", "pieces" };
 
 // A closed curve: point and derivative at parameter t in [0, 2 pi).
 using ClosedCurve = std::function<void(double t, double point[3], double derivative[3])>;
@@ -262,6 +262,62 @@ double SegmentDistance(double u, double v, double u0, double v0, double u1, doub
   return Capsule(p, a, b, 0.0);
 }
 
+// TERRAIN's height over (x, y), with its gradient: a broad wave, a steep hill and a ripple.
+double TerrainHeight(double x, double y, double gradient[2])
+{
+  const double wave = 0.12 * std::sin(1.8 * x + 0.4) * std::cos(1.4 * y - 0.2);
+  const double dx = x - 0.35, dy = y + 0.25;
+  const double hill = 0.25 * std::exp(-(dx * dx + dy * dy) / 0.02);
+  const double ripple = 0.04 * std::sin(4.3 * x + 2.7 * y);
+  gradient[0] = 0.216 * std::cos(1.8 * x + 0.4) * std::cos(1.4 * y - 0.2) - hill * dx / 0.01 +
+    0.172 * std::cos(4.3 * x + 2.7 * y);
+  gradient[1] = -0.168 * std::sin(1.8 * x + 0.4) * std::sin(1.4 * y - 0.2) - hill * dy / 0.01 +
+    0.108 * std::cos(4.3 * x + 2.7 * y);
+  return wave + hill + ripple;
+}
+
+// TERRAIN: the height field on a (res + 1) x (res + 1) vertex grid over [-1, 1]^2, each square
+// split along its diagonal into two triangles wound counter-clockwise seen from above.
+void BuildTerrain(int res, vtkPolyData* output)
+{
+  const vtkIdType side = res + 1;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(side * side);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(side * side);
+  for (vtkIdType j = 0; j < side; ++j)
+  {
+    for (vtkIdType i = 0; i < side; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / res, y = -1.0 + 2.0 * j / res;
+      double g[2];
+      const double z = TerrainHeight(x, y, g);
+      double n[3] = { -g[0], -g[1], 1.0 };
+      vtkMath::Normalize(n);
+      points->SetPoint(j * side + i, x, y, z);
+      normals->SetTuple(j * side + i, n);
+    }
+  }
+  vtkNew<vtkCellArray> triangles;
+  triangles->AllocateExact(2 * res * res, 6 * res * res);
+  for (vtkIdType j = 0; j < res; ++j)
+  {
+    for (vtkIdType i = 0; i < res; ++i)
+    {
+      const vtkIdType a = j * side + i, b = a + 1, c = a + side, d = c + 1;
+      const vtkIdType first[3] = { a, b, d }, second[3] = { a, d, c };
+      triangles->InsertNextCell(3, first);
+      triangles->InsertNextCell(3, second);
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(triangles);
+  output->GetPointData()->SetNormals(normals);
+}
+
 // An implicit shape: its function, the box that holds its surface and the grid spacing of its
 // contour times Resolution (finer for thin parts: a few cells across their thickness).
 struct ImplicitShape
@@ -288,6 +344,8 @@ ImplicitShape ImplicitShapeOf(int shape)
       return { { -0.37, 0.69, -0.37, 0.37, -0.02, 0.82 }, 1.5 };
     case vtkSampleShapeSource::CHAIR:
       return { { -0.27, 0.27, -0.27, 0.27, -0.03, 1.02 }, 1.5 };
+    case vtkSampleShapeSource::PIECES:
+      return { { -1.1, 1.18, -0.3, 0.3, 0.0, 0.4 }, 2.4 };
     default:
       return { { 0, 0, 0, 0, 0, 0 }, 0.0 };
   }
@@ -302,7 +360,7 @@ vtkSampleShapeSource::vtkSampleShapeSource()
 
 const char* vtkSampleShapeSource::GetShapeName(int shape)
 {
-  return shape >= SPHERE && shape <= CHAIR ? ShapeNames[shape] : nullptr;
+  return shape >= SPHERE && shape <= PIECES ? ShapeNames[shape] : nullptr;
 }
 
 bool vtkSampleShapeSource::SetShapeByName(const char* name)
@@ -311,7 +369,7 @@ bool vtkSampleShapeSource::SetShapeByName(const char* name)
   {
     return false;
   }
-  for (int s = SPHERE; s <= CHAIR; ++s)
+  for (int s = SPHERE; s <= PIECES; ++s)
   {
     if (std::strcmp(name, ShapeNames[s]) == 0)
     {
@@ -427,6 +485,24 @@ double vtkSampleShapeSource::EvaluateImplicitFunction(int shape, const double x[
       }
       return chair;
     }
+    case PIECES:
+    {
+      // Five rounded boxes (edges rounded by 0.04) in a row along x, each x in [x0, x0 + 0.4],
+      // on the floor; the plain minimum keeps the gaps between them exact.
+      const double pieces[5][3] = { // x0, half depth in y, height
+        { -1.1, 0.25, 0.3 }, { -0.67, 0.2, 0.4 }, { -0.22, 0.3, 0.25 }, { 0.26, 0.22, 0.35 },
+        { 0.78, 0.25, 0.3 }
+      };
+      const double round = 0.04;
+      double union_ = std::numeric_limits<double>::infinity();
+      for (const auto& piece : pieces)
+      {
+        const double centre[3] = { piece[0] + 0.2, 0.0, 0.5 * piece[2] };
+        const double half[3] = { 0.2 - round, piece[1] - round, 0.5 * piece[2] - round };
+        union_ = std::min(union_, RoundedBox(x, centre, half, round));
+      }
+      return union_;
+    }
     default:
       return std::numeric_limits<double>::quiet_NaN();
   }
@@ -481,6 +557,9 @@ int vtkSampleShapeSource::RequestData(
         },
         0.25, 4 * res, std::max(8, res / 4), mesh);
       break;
+    case TERRAIN:
+      BuildTerrain(res, mesh);
+      break;
     case TWO_LEGS:
     case EARED_HEAD:
     case FIN:
@@ -488,6 +567,7 @@ int vtkSampleShapeSource::RequestData(
     case FEET:
     case MUG:
     case CHAIR:
+    case PIECES:
     {
       // Sample on a grid with a margin of three cells beyond the shape's box, so the contour
       // closes inside the grid.

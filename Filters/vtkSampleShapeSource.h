@@ -1,9 +1,10 @@
 /**
  * @class   vtkSampleShapeSource
- * @brief   closed triangle meshes with a known answer, for the demos and the tests
+ * @brief   triangle meshes with a known answer, for the demos and the tests
  *
  * vtkSampleShapeSource produces one of a few built-in shapes as a closed, watertight (every edge
- * shared by exactly two triangles), consistently outward-oriented triangle mesh with unit point
+ * shared by exactly two triangles; TERRAIN alone is open), consistently outward-oriented triangle
+ * mesh with unit point
  * normals (float[3] "Normals", the active normals) and float points. They are the reference
  * surfaces that vtkVirtualScanner scans and vtkPointCloudQuality compares against:
  *
@@ -38,20 +39,29 @@
  *   handle, a tube of radius 0.025: a thin wall whose inside few views see.
  * - CHAIR: a seat 0.45 above the floor on four legs of radius 0.022, and a thin backrest.
  *
- * The implicit shapes (TWO_LEGS and the thin ones) are each the zero set of
+ * Shapes for the other ways a scan's surface ends:
+ * - TERRAIN: an open height field over the square [-1, 1]^2 (heights from -0.13 to 0.37, slopes up
+ *   to 62 degrees), a Resolution x Resolution grid of squares split into two triangles each,
+ *   with normals up: a true border, past which nothing was scanned because nothing is there.
+ * - PIECES: five separate rounded boxes standing on the floor in a row, 0.03, 0.05, 0.08 and
+ *   0.12 apart: the fragments of one object, which must stay apart.
+ *
+ * The implicit shapes (TWO_LEGS, the thin ones and PIECES) are each the zero set of
  * EvaluateImplicitFunction(): a smooth union (polynomial smooth minimum) of capsules, flat
- * stadiums thickened with a round rim, flattened capsules and rounded boxes, or the points
- * within a distance of a profile curve turned about z (FIN, MUG). They are sampled on a grid of
- * spacing 2.4 / Resolution (TWO_LEGS) or 1.5 / Resolution (the others) and contoured by
+ * stadiums thickened with a round rim, flattened capsules and rounded boxes, the points within a
+ * distance of a profile curve turned about z (FIN, MUG), or the plain union of separate rounded
+ * boxes (PIECES). They are sampled on a grid of spacing 2.4 / Resolution (TWO_LEGS, PIECES) or
+ * 1.5 / Resolution (the others) and contoured by
  * vtkFlyingEdges3D (93,804 triangles for TWO_LEGS by default); normals are the normalised
  * gradient of the function at each vertex.
  *
- * The sphere, torus and trefoil vertices lie on the exact surface; at the default Resolution
- * their faceting error (largest distance of a triangle from the surface) is below 0.005 % of
- * the bounding-box diagonal. The two-legs contour's is 0.021 % at the arch of the crotch (radius
- * about 0.05) and below 0.012 % on 99.9 % of its triangles; it falls as 1/Resolution^2
- * (measured in TestSampleShapeSource). That of the shapes with thin parts is below 0.05 %, the
- * largest at the ears' and the fin's rims and in the webs between fingers and palm.
+ * The sphere, torus, trefoil and terrain vertices lie on the exact surface; at the default
+ * Resolution their faceting error (largest distance of a triangle from the surface) is below
+ * 0.005 % of the bounding-box diagonal (the terrain's 0.012 %, at the top of its hill). The
+ * two-legs contour's is 0.021 % at the arch of the crotch (radius about 0.05) and below 0.012 %
+ * on 99.9 % of its triangles; it falls as 1/Resolution^2 (measured in TestSampleShapeSource).
+ * That of the shapes with thin parts and of PIECES is below 0.05 %, the largest at the ears'
+ * and the fin's rims, in the webs between fingers and palm and at the pieces' corners.
  * Everything is deterministic.
  *
  * @warning The implicit shapes sample their function and contour it with vtkSMPTools; the mesh
@@ -83,14 +93,16 @@ public:
     HAND = 6,
     FEET = 7,
     MUG = 8,
-    CHAIR = 9
+    CHAIR = 9,
+    TERRAIN = 10,
+    PIECES = 11
   };
 
   ///@{
   /**
    * Which shape to produce. Default SPHERE; one of the Shapes values.
    */
-  vtkSetClampMacro(Shape, int, SPHERE, CHAIR);
+  vtkSetClampMacro(Shape, int, SPHERE, PIECES);
   vtkGetMacro(Shape, int);
   void SetShapeToSphere() { this->SetShape(SPHERE); }
   void SetShapeToTorus() { this->SetShape(TORUS); }
@@ -102,11 +114,13 @@ public:
   void SetShapeToFeet() { this->SetShape(FEET); }
   void SetShapeToMug() { this->SetShape(MUG); }
   void SetShapeToChair() { this->SetShape(CHAIR); }
+  void SetShapeToTerrain() { this->SetShape(TERRAIN); }
+  void SetShapeToPieces() { this->SetShape(PIECES); }
   ///@}
 
   /**
    * Short name of a shape: "sphere", "torus", "trefoil", "twolegs", "earedhead", "fin", "hand",
-   * "feet", "mug", "chair"; nullptr for any other value.
+   * "feet", "mug", "chair", "terrain", "pieces"; nullptr for any other value.
    */
   static const char* GetShapeName(int shape);
 
@@ -126,8 +140,8 @@ public:
   ///@}
 
   /**
-   * Whether `shape` is the zero set of an implicit function (TWO_LEGS and the shapes with thin
-   * parts), contoured from a grid.
+   * Whether `shape` is the zero set of an implicit function (TWO_LEGS, the shapes with thin
+   * parts and PIECES), contoured from a grid.
    */
   static bool IsImplicitShape(int shape);
 

@@ -7,7 +7,7 @@
         (the paper's crotch case), and shapes with thin parts and unseen undersides: a head with
         two thin ears, a thin curved fin with a free rim, a hand with fingers, the two-legged
         body standing on feet whose soles no view sees, a mug with a handle and a chair with thin
-        legs. Feed one to Virtual Scanner for a scan whose true surface is known.
+        legs; an open height-field tile (a true border) and five separate pieces. Feed one to Virtual Scanner for a scan whose true surface is known.
       </Documentation>
       <IntVectorProperty name="Shape" command="SetShape" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -21,6 +21,8 @@
           <Entry value="7" text="Feet"/>
           <Entry value="8" text="Mug"/>
           <Entry value="9" text="Chair"/>
+          <Entry value="10" text="Terrain"/>
+          <Entry value="11" text="Pieces"/>
         </EnumerationDomain>
         <Documentation>Which shape to generate.</Documentation>
       </IntVectorProperty>

@@ -56,7 +56,8 @@ commands:
                          and a PNG
 
 MESH is a triangle mesh file (.ply .obj .off .stl .vtp .vtu) or a built-in shape: sphere,
-torus, trefoil, twolegs, and with thin parts earedhead, fin, hand, feet, mug, chair.
+torus, trefoil, twolegs, with thin parts earedhead, fin, hand, feet, mug, chair, the open
+height field terrain, and pieces (five separate boxes).
 Point clouds: read .ply .xyz .txt .pts .csv .pcd .vtp .vtu .off .obj, written as .ply (binary)
 .xyz .vtp.
 
@@ -158,7 +159,7 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
 
 const char* const DemoUsage = R"(usage: consolidate demo [options]
   --shape NAME       built-in shape to scan: sphere, torus, trefoil, twolegs, earedhead, fin,
-                     hand, feet, mug, chair (default twolegs)
+                     hand, feet, mug, chair, terrain, pieces (default twolegs)
   --points N         target number of scan points (default 200000)
   --out DIR          output folder (default demo-output)
   --seed S           random seed (default 1)
@@ -192,7 +193,7 @@ vtkSmartPointer<vtkPolyData> LoadMesh(const std::string& spec)
     {
       throw InputError(spec +
         ": no such file, and not a built-in shape (sphere, torus, trefoil, "
-        "twolegs, earedhead, fin, hand, feet, mug, chair)");
+        "twolegs, earedhead, fin, hand, feet, mug, chair, terrain, pieces)");
     }
     std::string ext = std::filesystem::path(spec).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);

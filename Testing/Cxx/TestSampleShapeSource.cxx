@@ -84,7 +84,8 @@ Mesh ToMesh(vtkPolyData* pd)
 
 // Checks shared by all shapes: closed and manifold, one piece, Euler characteristic, unit
 // normals, triangles wound like the normals, positive volume. Returns the enclosed volume.
-double CheckClosedOriented(vtkPolyData* pd, const Mesh& mesh, int eulerCharacteristic)
+double CheckClosedOriented(
+  vtkPolyData* pd, const Mesh& mesh, int eulerCharacteristic, int regions = 1)
 {
   EXPECT_EQ(pd->GetNumberOfPolys(), static_cast<vtkIdType>(mesh.Triangles.size()));
   EXPECT_EQ(pd->GetNumberOfVerts() + pd->GetNumberOfLines() + pd->GetNumberOfStrips(), 0);
@@ -104,7 +105,7 @@ double CheckClosedOriented(vtkPolyData* pd, const Mesh& mesh, int eulerCharacter
   connectivity->SetInputData(pd);
   connectivity->SetExtractionModeToAllRegions();
   connectivity->Update();
-  EXPECT_EQ(connectivity->GetNumberOfExtractedRegions(), 1);
+  EXPECT_EQ(connectivity->GetNumberOfExtractedRegions(), regions);
 
   // Closed: E = 3F/2, so chi = V - E + F = V - F/2.
   const long long chi =
@@ -197,23 +198,26 @@ TEST(SampleShapeSource, Names)
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::FEET), "feet");
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::MUG), "mug");
   EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::CHAIR), "chair");
-  EXPECT_EQ(vtkSampleShapeSource::GetShapeName(10), nullptr);
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::TERRAIN), "terrain");
+  EXPECT_STREQ(vtkSampleShapeSource::GetShapeName(vtkSampleShapeSource::PIECES), "pieces");
+  EXPECT_EQ(vtkSampleShapeSource::GetShapeName(12), nullptr);
   EXPECT_EQ(vtkSampleShapeSource::GetShapeName(-1), nullptr);
   vtkNew<vtkSampleShapeSource> source;
   EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::SPHERE);
   EXPECT_EQ(source->GetResolution(), 256);
-  for (int s = 0; s < 10; ++s)
+  for (int s = 0; s < 12; ++s)
   {
     EXPECT_TRUE(source->SetShapeByName(vtkSampleShapeSource::GetShapeName(s)));
     EXPECT_EQ(source->GetShape(), s);
-    EXPECT_EQ(vtkSampleShapeSource::IsImplicitShape(s), s >= vtkSampleShapeSource::TWO_LEGS);
+    EXPECT_EQ(vtkSampleShapeSource::IsImplicitShape(s),
+      s >= vtkSampleShapeSource::TWO_LEGS && s != vtkSampleShapeSource::TERRAIN);
   }
   EXPECT_TRUE(std::isnan(vtkSampleShapeSource::EvaluateImplicitFunction(
     vtkSampleShapeSource::SPHERE, std::array<double, 3>{ 0, 0, 0 }.data())));
   EXPECT_FALSE(source->SetShapeByName("cube"));
   EXPECT_FALSE(source->SetShapeByName("Sphere"));
   EXPECT_FALSE(source->SetShapeByName(nullptr));
-  EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::CHAIR);
+  EXPECT_EQ(source->GetShape(), vtkSampleShapeSource::PIECES);
 }
 
 TEST(SampleShapeSource, Sphere)
@@ -493,5 +497,131 @@ TEST(SampleShapeSource, ThinParts)
         EXPECT_GT(count, 500u); // the soles
         break;
     }
+  }
+}
+
+// The terrain: an open grid, one piece with one border (a disc: chi = V - E + F = 1), every
+// triangle wound along its normals, which point up and match the grid's slopes; its faceting
+// measured against a finer grid.
+TEST(SampleShapeSource, Terrain)
+{
+  auto pd = Generate(vtkSampleShapeSource::TERRAIN);
+  const Mesh mesh = ToMesh(pd);
+  const std::size_t side = 257;
+  ASSERT_EQ(mesh.Points.size(), side * side);
+  EXPECT_EQ(mesh.Triangles.size(), 2u * 256u * 256u);
+  EXPECT_EQ(pd->GetPoints()->GetDataType(), VTK_FLOAT);
+
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputData(pd);
+  edges->BoundaryEdgesOn();
+  edges->NonManifoldEdgesOff();
+  edges->FeatureEdgesOff();
+  edges->ManifoldEdgesOff();
+  edges->Update();
+  EXPECT_EQ(edges->GetOutput()->GetNumberOfCells(), 4 * 256);
+  edges->BoundaryEdgesOff();
+  edges->NonManifoldEdgesOn();
+  edges->Update();
+  EXPECT_EQ(edges->GetOutput()->GetNumberOfCells(), 0);
+  // E = (3F + border) / 2.
+  const long long faces = static_cast<long long>(mesh.Triangles.size());
+  EXPECT_EQ(static_cast<long long>(mesh.Points.size()) - (3 * faces + 4 * 256) / 2 + faces, 1);
+
+  std::size_t against = 0;
+  for (const auto& t : mesh.Triangles)
+  {
+    const Vec n =
+      Cross(Sub(mesh.Points[t[1]], mesh.Points[t[0]]), Sub(mesh.Points[t[2]], mesh.Points[t[0]]));
+    against += Dot(n, mesh.Normals[t[0]]) <= 0.0 || n[2] <= 0.0;
+  }
+  EXPECT_EQ(against, 0u);
+  double steepest = 0.0, worstNormal = 0.0, low = 1e9, high = -1e9;
+  for (std::size_t j = 1; j + 1 < side; ++j)
+  {
+    for (std::size_t i = 1; i + 1 < side; ++i)
+    {
+      const Vec& p = mesh.Points[j * side + i];
+      EXPECT_NEAR(p[0], -1.0 + 2.0 * i / 256.0, 1e-6);
+      EXPECT_NEAR(p[1], -1.0 + 2.0 * j / 256.0, 1e-6);
+      low = std::min(low, p[2]);
+      high = std::max(high, p[2]);
+      // Central differences of the grid against the normal.
+      const double step = 2.0 * 2.0 / 256.0;
+      Vec slope = { -(mesh.Points[j * side + i + 1][2] - mesh.Points[j * side + i - 1][2]) / step,
+        -(mesh.Points[(j + 1) * side + i][2] - mesh.Points[(j - 1) * side + i][2]) / step, 1.0 };
+      const double length = Norm(slope);
+      const Vec& n = mesh.Normals[j * side + i];
+      EXPECT_NEAR(Norm(n), 1.0, 1e-6);
+      worstNormal = std::max(worstNormal, 1.0 - Dot(n, slope) / length);
+      steepest = std::max(steepest, std::acos(n[2]) * 180.0 / M_PI);
+    }
+  }
+  std::cout << "terrain: heights " << low << " to " << high << ", steepest " << steepest
+            << " degrees, worst 1 - cos(normal, grid slope) " << worstNormal << "\n";
+  EXPECT_LT(worstNormal, 1e-3);
+  EXPECT_GT(steepest, 55.0);
+  EXPECT_LT(steepest, 65.0);
+  EXPECT_GT(high - low, 0.4);
+  EXPECT_LT(high - low, 0.7);
+
+  // Faceting: each triangle's centroid against a grid 4 x finer (whose own faceting is 16 x
+  // smaller), whose vertices on the coarser grid coincide with the coarser ones.
+  const Mesh fine = ToMesh(Generate(vtkSampleShapeSource::TERRAIN, 1024));
+  const std::size_t fineSide = 1025;
+  const auto fineHeight = [&](double x, double y)
+  {
+    const double u = (x + 1.0) * 512.0, v = (y + 1.0) * 512.0;
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(u), 1023);
+    const std::size_t j = std::min<std::size_t>(static_cast<std::size_t>(v), 1023);
+    const double s = u - i, t = v - j;
+    const double za = fine.Points[j * fineSide + i][2], zb = fine.Points[j * fineSide + i + 1][2];
+    const double zc = fine.Points[(j + 1) * fineSide + i][2];
+    const double zd = fine.Points[(j + 1) * fineSide + i + 1][2];
+    // Triangles (a, b, d) below the diagonal (s >= t) and (a, d, c) above it.
+    return s >= t ? za + s * (zb - za) + t * (zd - zb) : za + t * (zc - za) + s * (zd - zc);
+  };
+  double faceting = 0.0;
+  for (std::size_t j = 0; j < side; ++j)
+  {
+    for (std::size_t i = 0; i < side; ++i)
+    {
+      EXPECT_NEAR(mesh.Points[j * side + i][2], fine.Points[4 * j * fineSide + 4 * i][2], 1e-6);
+    }
+  }
+  for (const auto& t : mesh.Triangles)
+  {
+    const Vec c = Centroid(mesh, t);
+    faceting = std::max(faceting, std::abs(c[2] - fineHeight(c[0], c[1])));
+  }
+  std::cout << "terrain: faceting " << 100.0 * faceting / mesh.Diagonal << " % of the diagonal\n";
+  EXPECT_LT(faceting, 2e-4 * mesh.Diagonal);
+}
+
+// The pieces: five closed pieces, each a sphere topologically (chi 2 each), with the gaps
+// between them empty.
+TEST(SampleShapeSource, Pieces)
+{
+  auto pd = Generate(vtkSampleShapeSource::PIECES);
+  const Mesh mesh = ToMesh(pd);
+  CheckClosedOriented(pd, mesh, 10, 5);
+  CheckImplicitSurface(vtkSampleShapeSource::PIECES, mesh, 5e-4);
+  double b[6];
+  pd->GetBounds(b);
+  EXPECT_NEAR(b[0], -1.1, 0.002);
+  EXPECT_NEAR(b[1], 1.18, 0.002);
+  EXPECT_NEAR(b[4], 0.0, 0.002);
+  EXPECT_NEAR(b[5], 0.4, 0.002);
+  const double gaps[4][2] = { { -0.7, -0.67 }, { -0.27, -0.22 }, { 0.18, 0.26 }, { 0.66, 0.78 } };
+  for (const auto& gap : gaps)
+  {
+    std::size_t inside = 0, near = 0;
+    for (const Vec& p : mesh.Points)
+    {
+      inside += p[0] > gap[0] + 0.002 && p[0] < gap[1] - 0.002;
+      near += std::abs(p[0] - gap[0]) < 0.002 || std::abs(p[0] - gap[1]) < 0.002;
+    }
+    EXPECT_EQ(inside, 0u) << "gap " << gap[0] << " to " << gap[1];
+    EXPECT_GT(near, 100u) << "the faces on both sides of the gap";
   }
 }
