@@ -367,6 +367,67 @@ vtkSmartPointer<vtkPolyData> RemoveIsolated(vtkPolyData* points, vtkIdType& remo
   return kept;
 }
 
+// Input that is no surface at the scale h: a particle lies on a curve (or a strand thinner than
+// h) when its NonSurfaceNeighbors nearest particles spread along one direction only (PCA,
+// lambda_1 < CurveRatio lambda_2: a disc of neighbours gives about 1, a line of them the square
+// of its width over its length), and in a scattered volume (vegetation, a noise cloud) when the
+// confidence of its normal is below ScatterConfidence (vtkOrientedNormalEstimation's
+// NormalConfidence separates the two sheets of a thin plate first, so a plate stays a surface).
+// The loop treats every particle as a piece of surface and turns curves and clouds into sheets
+// that are not in the data; past NonSurfaceWarning of the particles it says so.
+constexpr int NonSurfaceNeighbors = 16;
+constexpr double CurveRatio = 0.05;
+constexpr double ScatterConfidence = 0.5;
+constexpr double NonSurfaceWarning = 0.2;
+
+struct NonSurface
+{
+  double Curves = 0.0;    ///< fraction of the particles on curves
+  double Scattered = 0.0; ///< fraction in scattered volumes
+};
+
+NonSurface MeasureNonSurface(vtkPolyData* particles)
+{
+  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(particles->GetPoints());
+  const vtkIdType n = particles->GetNumberOfPoints();
+  vtkDataArray* confidence = particles->GetPointData()->GetArray("NormalConfidence");
+  NonSurface result;
+  if (n <= NonSurfaceNeighbors || !confidence)
+  {
+    return result;
+  }
+  const double start = vtkPointCloudUtilities::KNearestStartingRadius(
+    xyz, NonSurfaceNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(particles));
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, start);
+  std::vector<unsigned char> kind(static_cast<std::size_t>(n), 0);
+  vtkPointCloudUtilities::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<std::pair<double, std::int64_t>> nearest;
+      std::vector<std::int64_t> ids;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        if (confidence->GetComponent(i, 0) < ScatterConfidence)
+        {
+          kind[i] = 2;
+          continue;
+        }
+        grid.NearestSorted(&xyz[3 * i], NonSurfaceNeighbors + 1, start, nearest);
+        ids.clear();
+        for (const auto& neighbour : nearest)
+        {
+          ids.push_back(neighbour.second);
+        }
+        const pcc::PCANormalResult pca =
+          pcc::PCANormal(grid.Coordinates.data(), ids.data(), ids.size());
+        kind[i] = pca.Eigenvalues[1] < CurveRatio * pca.Eigenvalues[2] ? 1 : 0;
+      }
+    });
+  result.Curves = static_cast<double>(std::count(kind.begin(), kind.end(), 1)) / n;
+  result.Scattered = static_cast<double>(std::count(kind.begin(), kind.end(), 2)) / n;
+  return result;
+}
+
 // `moved` (the repulsion's output, in the order of `before`) with every particle whose flag in
 // `keep` is 0 put back where it was in `before`.
 void HoldBack(vtkPolyData* moved, vtkPolyData* before, const std::vector<unsigned char>& keep)
@@ -755,6 +816,7 @@ int vtkIterativeConsolidation::RequestData(
   this->NumberOfOutlierPoints = 0;
   this->NumberOfMergedPoints = 0;
   this->NumberOfProjectedParticles = 0;
+  this->NonSurfaceFraction = 0.0;
 
   // --- Validate, and P^0: the input's points (double) and point data, Inserted, Iteration.
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
@@ -930,6 +992,21 @@ int vtkIterativeConsolidation::RequestData(
     }
     particles = Keep(normals->GetOutput());
     lap(NORMAL_STAGE);
+    if (pass == 0)
+    {
+      const NonSurface nonSurface = MeasureNonSurface(particles);
+      this->NonSurfaceFraction = nonSurface.Curves + nonSurface.Scattered;
+      if (this->NonSurfaceFraction > NonSurfaceWarning)
+      {
+        vtkWarningMacro("the input looks like no surface in places: "
+          << std::lround(100.0 * nonSurface.Curves) << " % of the particles lie on curves or "
+          << "strands thinner than h = " << h << ", " << std::lround(100.0 * nonSurface.Scattered)
+          << " % in scattered volumes (vegetation, noise); the consolidation makes a surface of "
+             "everything, so it will make sheets there that are not in the data. Remove those "
+             "parts first, or make h smaller (a larger ParticleFraction or a smaller "
+             "SupportRadius) if they are thin parts of a surface");
+      }
+    }
 
     // Pass 0: the simple selection removes from P what is far from the clean surface.
     int removed = 0;
@@ -1195,4 +1272,5 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfOutlierPoints: " << this->NumberOfOutlierPoints << "\n";
   os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
   os << indent << "NumberOfProjectedParticles: " << this->NumberOfProjectedParticles << "\n";
+  os << indent << "NonSurfaceFraction: " << this->NonSurfaceFraction << "\n";
 }

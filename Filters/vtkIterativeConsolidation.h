@@ -223,8 +223,10 @@ public:
   ///@{
   /**
    * Results of the last update: the particle fraction, h and Lavg, the target spacing used, the
-   * passes run, the particles and input points removed as outliers, the points merged, and the
-   * far particles moved onto the wide quadric after the last pass.
+   * passes run, the particles and input points removed as outliers, the points merged, the
+   * far particles moved onto the wide quadric after the last pass, and the fraction of the
+   * first pass's particles that lie on curves or in scattered volumes rather than on a surface
+   * (past 0.2 the run warns: the input looks like no surface there).
    */
   vtkGetMacro(ComputedParticleFraction, double);
   vtkGetMacro(ComputedSupportRadius, double);
@@ -235,6 +237,7 @@ public:
   vtkGetMacro(NumberOfOutlierPoints, vtkIdType);
   vtkGetMacro(NumberOfMergedPoints, vtkIdType);
   vtkGetMacro(NumberOfProjectedParticles, vtkIdType);
+  vtkGetMacro(NonSurfaceFraction, double);
   ///@}
 
 protected:
@@ -270,6 +273,7 @@ protected:
   vtkIdType NumberOfOutlierPoints = 0;
   vtkIdType NumberOfMergedPoints = 0;
   vtkIdType NumberOfProjectedParticles = 0;
+  double NonSurfaceFraction = 0.0;
 
 private:
   vtkIterativeConsolidation(const vtkIterativeConsolidation&) = delete;

@@ -26,6 +26,7 @@
 #include "vtkTable.h"
 #include "vtkTriangleFilter.h"
 
+#include "Kernels/BucketedPoints.h"
 #include "Kernels/PointTriangleDistance.h"
 #include "Kernels/Random.h"
 #include "Kernels/Statistics.h"
@@ -51,6 +52,13 @@ constexpr double CompletenessRadii[vtkPointCloudQuality::NumberOfCompletenessRad
 // The surface samples draw from their own CounterRandom stream so that another use of the same
 // seed elsewhere never reproduces them.
 constexpr std::uint64_t SurfaceSampleStream = 0x5155414c53555246ULL;
+
+// Pieces of input 0: points within PieceLink x the median nearest-neighbour distance are joined,
+// and a piece counts when it holds at least PieceFraction of the points (a few stray outliers are
+// no piece). 3 spacings join a uniform cloud's neighbours with a wide margin, and leave two
+// pieces apart wherever their gap exceeds 3 spacings.
+constexpr double PieceLink = 3.0;
+constexpr double PieceFraction = 0.001;
 
 // What a surface sample found about the raw scan (input 2).
 enum HoleState : unsigned char
@@ -134,6 +142,105 @@ TriangleTable BuildTriangleTable(vtkPolyData* surface)
     table.CumulativeArea.push_back(sum);
   }
   return table;
+}
+
+// Disjoint sets of ids 0..n-1, by union by smallest root: the roots, and so the counts, do not
+// depend on the order of the unions.
+struct DisjointSets
+{
+  explicit DisjointSets(std::size_t n)
+    : Parent(n)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      this->Parent[i] = i;
+    }
+  }
+  std::size_t Find(std::size_t i)
+  {
+    while (this->Parent[i] != i)
+    {
+      this->Parent[i] = this->Parent[this->Parent[i]];
+      i = this->Parent[i];
+    }
+    return i;
+  }
+  void Unite(std::size_t a, std::size_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    this->Parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::size_t> Parent;
+};
+
+// The reference's corners matched by position: each id maps to the smallest id with the same
+// coordinates, so that a triangle soup (an STL file repeats every shared corner) is stitched.
+std::vector<vtkIdType> MatchCorners(vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::vector<std::pair<std::array<double, 3>, vtkIdType>> sorted(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->GetPoint(i, sorted[i].first.data());
+    sorted[i].second = i;
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<vtkIdType> canonical(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+  {
+    const bool same = k > 0 && sorted[k].first == sorted[k - 1].first;
+    canonical[sorted[k].second] = same ? canonical[sorted[k - 1].second] : sorted[k].second;
+  }
+  return canonical;
+}
+
+// The reference's topology: its border (the edges that one triangle alone has, as pairs of
+// matched corners) and its number of pieces (triangles joined by shared corners).
+struct ReferenceTopology
+{
+  std::vector<std::array<vtkIdType, 2>> Border;
+  vtkIdType Pieces = 0;
+};
+
+ReferenceTopology FindTopology(const TriangleTable& triangles, vtkPoints* points)
+{
+  const std::vector<vtkIdType> canonical = MatchCorners(points);
+  std::vector<std::array<vtkIdType, 2>> edges;
+  edges.reserve(3 * triangles.Corners.size());
+  DisjointSets sets(canonical.size());
+  for (const auto& t : triangles.Corners)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = canonical[t[k]], b = canonical[t[(k + 1) % 3]];
+      edges.push_back({ std::min(a, b), std::max(a, b) });
+      sets.Unite(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  ReferenceTopology topology;
+  for (std::size_t k = 0; k < edges.size();)
+  {
+    std::size_t end = k + 1;
+    while (end < edges.size() && edges[end] == edges[k])
+    {
+      ++end;
+    }
+    if (end == k + 1 && edges[k][0] != edges[k][1])
+    {
+      topology.Border.push_back(edges[k]);
+    }
+    k = end;
+  }
+  std::vector<unsigned char> root(canonical.size(), 0);
+  for (const auto& t : triangles.Corners)
+  {
+    const std::size_t r = sets.Find(static_cast<std::size_t>(canonical[t[0]]));
+    topology.Pieces += !root[r];
+    root[r] = 1;
+  }
+  return topology;
 }
 
 // Sample `index` of the area-uniform set: a triangle chosen with probability proportional to its
@@ -350,6 +457,35 @@ private:
 };
 
 // Distance from x to the nearest point known to `locator`'s data set (thread-safe query).
+// The pieces of `points` (see PieceLink) with points within `link` of each other joined.
+vtkIdType CountPieces(vtkPointSet* points, double link)
+{
+  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(points->GetPoints());
+  const std::size_t n = xyz.size() / 3;
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, link);
+  DisjointSets sets(n);
+  for (std::size_t s = 0; link > 0.0 && s < n; ++s)
+  {
+    const double* x = &grid.Coordinates[3 * s];
+    grid.Near(x, link)(
+      [&](std::int64_t t, const double* p)
+      {
+        if (static_cast<std::size_t>(t) > s && Distance(x, p) <= link)
+        {
+          sets.Unite(s, static_cast<std::size_t>(t));
+        }
+      });
+  }
+  std::vector<std::size_t> sizes(n, 0);
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    ++sizes[sets.Find(s)];
+  }
+  const double smallest = std::max(1.0, std::ceil(PieceFraction * static_cast<double>(n)));
+  return static_cast<vtkIdType>(std::count_if(sizes.begin(), sizes.end(),
+    [smallest](std::size_t size) { return static_cast<double>(size) >= smallest; }));
+}
+
 double DistanceToNearest(vtkStaticPointLocator* locator, vtkPointSet* points, const double x[3])
 {
   double p[3];
@@ -413,6 +549,8 @@ void vtkPointCloudQuality::ResetFigures()
   this->NumberOfHoleSamples = 0;
   this->UniformityCV = this->UniformityP95OverMedian = nan;
   this->Chamfer = nan;
+  this->BorderGrowth = nan;
+  this->NumberOfPieces = this->NumberOfReferencePieces = 0;
   this->Diagonal = nan;
 }
 
@@ -511,6 +649,7 @@ int vtkPointCloudQuality::RequestData(vtkInformation* vtkNotUsed(request),
   const double diagonal = triangles.Bounds.GetDiagonalLength();
 
   const SurfaceDistance surfaceDistance(triangles, surface);
+  vtkPoints* surfacePoints = surface->GetPoints();
   const vtkSmartPointer<vtkStaticPointLocator> pointLocator =
     vtkPointCloudUtilities::NewLocator(input);
   const bool haveRaw = raw != nullptr;
@@ -540,13 +679,53 @@ int vtkPointCloudQuality::RequestData(vtkInformation* vtkNotUsed(request),
     return 1;
   }
 
+  // Border growth: the points whose nearest reference point lies on the reference's border
+  // (within rounding, their distance to a border edge is their distance to the surface).
+  const ReferenceTopology topology = FindTopology(triangles, surface->GetPoints());
+  std::vector<unsigned char> pastBorder(n, 0);
+  if (!topology.Border.empty())
+  {
+    std::vector<double> midpoints;
+    double longest = 0.0;
+    for (const auto& edge : topology.Border)
+    {
+      double a[3], b[3];
+      surfacePoints->GetPoint(edge[0], a);
+      surfacePoints->GetPoint(edge[1], b);
+      midpoints.insert(
+        midpoints.end(), { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) });
+      longest = std::max(longest, Distance(a, b));
+    }
+    const pcc::BucketedPoints grid =
+      vtkPointCloudUtilities::BucketPoints(midpoints, std::max(longest, 1e-6 * diagonal));
+    const double tolerance = 1e-9 * diagonal;
+    vtkPointCloudUtilities::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        double x[3], a[3], b[3], closest[3];
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          input->GetPoint(i, x);
+          const double within = toSurface[i] * (1.0 + 1e-9) + tolerance;
+          grid.Near(x, within + 0.5 * longest)(
+            [&](std::int64_t s, const double*)
+            {
+              const auto& edge = topology.Border[grid.Ids[s]];
+              surfacePoints->GetPoint(edge[0], a);
+              surfacePoints->GetPoint(edge[1], b);
+              pastBorder[i] =
+                pastBorder[i] || pcc::ClosestPointOnSegment(x, a, b, closest) <= within * within;
+            });
+        }
+      });
+  }
+
   // Surface -> points: each sample's distance to input 0, and what it says about holes.
   const vtkIdType numberOfSamples = this->NumberOfSurfaceSamples;
   const std::uint64_t seed = static_cast<std::uint64_t>(this->RandomSeed);
   const double holeRadius = this->HoleDistance * diagonal;
   std::vector<double> toPoints(numberOfSamples);
   std::vector<unsigned char> holeState(haveRaw ? numberOfSamples : 0, NotAHole);
-  vtkPoints* surfacePoints = surface->GetPoints();
   auto surfaceToPoints = [&](vtkIdType begin, vtkIdType end)
   {
     double x[3];
@@ -614,6 +793,18 @@ int vtkPointCloudQuality::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
   this->Chamfer = 0.5 * (accuracy.Mean + pcc::Mean(toPoints)) / diagonal;
+  if (!topology.Border.empty())
+  {
+    double growth = 0.0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      growth = pastBorder[i] ? std::max(growth, toSurface[i]) : growth;
+    }
+    this->BorderGrowth = growth / diagonal;
+  }
+  this->NumberOfReferencePieces = topology.Pieces;
+  this->NumberOfPieces =
+    CountPieces(input, n > 1 ? PieceLink * pcc::Summarize(spacing).Median : 0.0);
 
   // Output 0: input 0 with its distances and the figures.
   if (auto polyInput = vtkPolyData::SafeDownCast(input))
@@ -644,6 +835,8 @@ int vtkPointCloudQuality::RequestData(vtkInformation* vtkNotUsed(request),
     { "HoleSamples", static_cast<double>(this->NumberOfHoleSamples) },
     { "UniformityCV", this->UniformityCV },
     { "UniformityP95OverMedian", this->UniformityP95OverMedian }, { "Chamfer", this->Chamfer },
+    { "BorderGrowth", this->BorderGrowth }, { "Pieces", static_cast<double>(this->NumberOfPieces) },
+    { "ReferencePieces", static_cast<double>(this->NumberOfReferencePieces) },
     { "Diagonal", this->Diagonal } };
 
   // A new field data object: the shallow copy may share the input's, which must stay untouched.
@@ -691,5 +884,8 @@ void vtkPointCloudQuality::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UniformityCV: " << this->UniformityCV << "\n";
   os << indent << "UniformityP95OverMedian: " << this->UniformityP95OverMedian << "\n";
   os << indent << "Chamfer: " << this->Chamfer << "\n";
+  os << indent << "BorderGrowth: " << this->BorderGrowth << "\n";
+  os << indent << "NumberOfPieces: " << this->NumberOfPieces << "\n";
+  os << indent << "NumberOfReferencePieces: " << this->NumberOfReferencePieces << "\n";
   os << indent << "Diagonal: " << this->Diagonal << "\n";
 }

@@ -21,6 +21,16 @@
  *   percentile over its median;
  * - Chamfer distance, symmetric: 0.5 (mean point-to-surface distance + mean
  *   sample-to-nearest-point distance), over the same samples, as a fraction of D;
+ * - border growth: the largest distance to the surface among the points whose nearest surface
+ *   point lies on the reference's border (the edges that one triangle alone has; corners are
+ *   matched by position, so a triangle soup is stitched first): how far the point set reaches
+ *   past a true open border, such as a terrain tile's edge (0 when no point's nearest lies on the
+ *   border, NaN for a closed reference). A stray outlier whose nearest surface point is on the
+ *   border counts too: read it with the outlier residue;
+ * - pieces: the number of pieces of input 0 (points within 3 x the median nearest-neighbour
+ *   distance joined) holding at least 0.1 % of its points each, and the number of pieces of the
+ *   reference (triangles joined by shared corners): separate parts of the input that a point
+ *   set bridged make it one piece fewer;
  * - the number of points, and D itself in world units.
  *
  * Percentiles interpolate linearly between order statistics (pcc::Percentile). A figure that is
@@ -30,7 +40,8 @@
  * Output 0 is input 0 with a point array "DistanceToSurface" (double, world units) and the figures
  * as field data, one 1-tuple vtkDoubleArray per figure, named Points, AccuracyMean,
  * AccuracyMedian, AccuracyP95, AccuracyMax, OutlierResidue, Completeness005, Completeness01,
- * Completeness02, HoleFill, HoleSamples, UniformityCV, UniformityP95OverMedian, Chamfer, Diagonal.
+ * Completeness02, HoleFill, HoleSamples, UniformityCV, UniformityP95OverMedian, Chamfer,
+ * BorderGrowth, Pieces, ReferencePieces, Diagonal.
  * A vtkPolyData input keeps its cells (one vertex cell per point is added when it has none); any
  * other vtkPointSet becomes a vtkPolyData with one vertex cell per point. Output 1 is a vtkTable
  * with the same figures as rows: a "Figure" vtkStringArray and a "Value" vtkDoubleArray.
@@ -144,6 +155,9 @@ public:
   double GetUniformityCV() const { return this->UniformityCV; }
   double GetUniformityP95OverMedian() const { return this->UniformityP95OverMedian; }
   double GetChamfer() const { return this->Chamfer; }
+  double GetBorderGrowth() const { return this->BorderGrowth; }
+  vtkIdType GetNumberOfPieces() const { return this->NumberOfPieces; }
+  vtkIdType GetNumberOfReferencePieces() const { return this->NumberOfReferencePieces; }
   double GetDiagonal() const { return this->Diagonal; }
   ///@}
 
@@ -189,6 +203,9 @@ protected:
   double UniformityCV = std::numeric_limits<double>::quiet_NaN();
   double UniformityP95OverMedian = std::numeric_limits<double>::quiet_NaN();
   double Chamfer = std::numeric_limits<double>::quiet_NaN();
+  double BorderGrowth = std::numeric_limits<double>::quiet_NaN();
+  vtkIdType NumberOfPieces = 0;
+  vtkIdType NumberOfReferencePieces = 0;
   double Diagonal = std::numeric_limits<double>::quiet_NaN();
 
 private:

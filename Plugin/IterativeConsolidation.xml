@@ -218,6 +218,14 @@
           to those sides and by at most h.
         </Documentation>
       </IdTypeVectorProperty>
+      <DoubleVectorProperty name="NonSurfaceFraction" command="GetNonSurfaceFraction" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Fraction of the first pass's particles that lie on curves (or strands thinner than h) or in
+          scattered volumes (vegetation, noise) rather than on a surface. Above 0.2 the filter warns:
+          it makes a surface of everything, so it makes sheets there that are not in the data.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>

@@ -286,7 +286,10 @@ Json FiguresJson(vtkPointCloudQuality* q)
     .Object("completeness", completeness)
     .Number("hole_fill", q->GetHoleFill())
     .Object("uniformity", uniformity)
-    .Number("chamfer", q->GetChamfer());
+    .Number("chamfer", q->GetChamfer())
+    .Number("border_growth", q->GetBorderGrowth())
+    .Integer("pieces", q->GetNumberOfPieces())
+    .Integer("reference_pieces", q->GetNumberOfReferencePieces());
   return figures;
 }
 
@@ -333,7 +336,18 @@ void PrintFigures(vtkPointCloudQuality* q, std::ostream& os)
   }
   os << "  uniformity             NN CV " << num(q->GetUniformityCV()) << ", p95/median "
      << num(q->GetUniformityP95OverMedian()) << "\n"
-     << "  chamfer                " << pct(q->GetChamfer()) << "\n";
+     << "  chamfer                " << pct(q->GetChamfer()) << "\n"
+     << "  border growth          ";
+  if (std::isnan(q->GetBorderGrowth()))
+  {
+    os << "n/a (the reference has no border)\n";
+  }
+  else
+  {
+    os << pct(q->GetBorderGrowth()) << " past the reference's border\n";
+  }
+  os << "  pieces                 " << q->GetNumberOfPieces() << " (the reference has "
+     << q->GetNumberOfReferencePieces() << ")\n";
 }
 
 vtkSmartPointer<vtkPointCloudQuality> Evaluate(
@@ -693,7 +707,10 @@ int RunCommand(const Arguments& args)
               << std::defaultfloat << "\n";
   }
   std::cout << "  far particles projected onto the wide quadric: "
-            << consolidation->GetNumberOfProjectedParticles() << "\n";
+            << consolidation->GetNumberOfProjectedParticles() << "\n"
+            << "  particles on no surface (curves, scattered volumes): " << std::fixed
+            << std::setprecision(1) << 100.0 * consolidation->GetNonSurfaceFraction() << " %\n"
+            << std::defaultfloat;
   vtkSmartPointer<vtkPointCloudQuality> quality;
   if (reference)
   {
@@ -716,6 +733,7 @@ int RunCommand(const Arguments& args)
       .Integer("outlier_points", consolidation->GetNumberOfOutlierPoints())
       .Integer("merged_points", consolidation->GetNumberOfMergedPoints())
       .Integer("projected_particles", consolidation->GetNumberOfProjectedParticles())
+      .Number("non_surface_fraction", consolidation->GetNonSurfaceFraction())
       .Number("seconds", seconds);
     if (quality)
     {

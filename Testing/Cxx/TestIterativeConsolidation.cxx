@@ -21,6 +21,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVirtualScanner.h"
 
+#include "Kernels/Random.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,8 +45,8 @@ struct Scan
 
 // A scan of a built-in shape: depth noise 0.2 % of the diagonal, uniform (box) outliers and
 // near-surface outliers as fractions of the surface points; two views unless told.
-Scan MakeScan(
-  const char* shape, vtkIdType points, double outliers, double nearOutliers = 0.0, int views = 2)
+Scan MakeScan(const char* shape, vtkIdType points, double outliers, double nearOutliers = 0.0,
+  int views = 2, double elevation = 0.0)
 {
   vtkNew<vtkSampleShapeSource> source;
   EXPECT_TRUE(source->SetShapeByName(shape));
@@ -56,6 +58,7 @@ Scan MakeScan(
   scanner->SetOutlierFraction(outliers);
   scanner->SetNearOutlierFraction(nearOutliers);
   scanner->SetNumberOfViews(views);
+  scanner->SetElevation(elevation);
   scanner->SetRandomSeed(3);
   scanner->Update();
   Scan scan;
@@ -583,4 +586,123 @@ TEST(IterativeConsolidation, BadInputGivesErrorAndEmptyOutput)
   auto nan = MakeScan("sphere", 5000, 0.0).Points;
   nan->GetPoints()->SetPoint(7, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
   check(nan, "NaN coordinate");
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> CloudOf(const std::vector<std::array<double, 3>>& xyz)
+{
+  vtkNew<vtkPoints> points;
+  for (const auto& p : xyz)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  return cloud;
+}
+} // namespace
+
+// Input that is no surface at the scale h is named: a noisy helix (a curve) and a ground plane
+// under scattered blobs (vegetation) warn, with the fraction of the particles that lie on curves
+// or in scattered volumes; a scanned surface does not. The bed's scans of every built-in shape
+// (two and four views, box and near outliers) give at most 4 % (docs/JOURNAL.md), the helix
+// all of them (1.0), the plane under blobs with half the points 0.36.
+TEST(IterativeConsolidation, InputThatIsNoSurfaceIsNamed)
+{
+  std::vector<std::array<double, 3>> helix, vegetation;
+  for (std::uint64_t i = 0; i < 6000; ++i)
+  {
+    pcc::CounterRandom rng(5, 0, i);
+    const double t = 6.0 * M_PI * rng.Uniform();
+    helix.push_back({ std::cos(t) + 0.005 * rng.Gaussian(), std::sin(t) + 0.005 * rng.Gaussian(),
+      0.1 * t + 0.005 * rng.Gaussian() });
+  }
+  for (std::uint64_t i = 0; i < 12000; ++i)
+  {
+    pcc::CounterRandom rng(6, 0, i);
+    if (i < 6000)
+    {
+      vegetation.push_back(
+        { 2.0 * rng.Uniform() - 1.0, 2.0 * rng.Uniform() - 1.0, 0.002 * rng.Gaussian() });
+    }
+    else
+    {
+      // Four blobs of 1500 points, 0.08 across (standard deviation), 0.3-0.6 above the ground.
+      const double centre[4][3] = { { -0.5, -0.5, 0.3 }, { 0.5, -0.4, 0.5 }, { -0.4, 0.5, 0.6 },
+        { 0.4, 0.4, 0.4 } };
+      const double* c = centre[(i - 6000) / 1500];
+      vegetation.push_back({ c[0] + 0.08 * rng.Gaussian(), c[1] + 0.08 * rng.Gaussian(),
+        c[2] + 0.08 * rng.Gaussian() });
+    }
+  }
+  struct Case
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPolyData> Points;
+    double Least, Most;
+  };
+  const Case cases[] = { { "helix", CloudOf(helix), 0.9, 1.0 },
+    { "vegetation", CloudOf(vegetation), 0.25, 0.5 },
+    { "sphere scan", MakeScan("sphere", 20000, 0.02).Points, 0.0, 0.05 } };
+  for (const Case& c : cases)
+  {
+    SCOPED_TRACE(c.Name);
+    vtkNew<vtkIterativeConsolidation> consolidation;
+    consolidation->SetInputData(c.Points);
+    consolidation->SetMaximumNumberOfIterations(1);
+    consolidation->EnableRepulsionOff();
+    ErrorCounter errors(consolidation);
+    ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
+    consolidation->Update();
+    EXPECT_EQ(errors.Count, 0);
+    std::cout << c.Name << ": non-surface fraction " << consolidation->GetNonSurfaceFraction()
+              << "\n";
+    EXPECT_GE(consolidation->GetNonSurfaceFraction(), c.Least);
+    EXPECT_LE(consolidation->GetNonSurfaceFraction(), c.Most);
+    EXPECT_EQ(warnings.Count, c.Least > 0.0 ? 1 : 0);
+  }
+}
+
+// A terrain tile seen from four sides 45 degrees above, 2 % outliers: a surface whose border is
+// real (nothing lies past it). The target for the border growth is 0.5 % of D; it is not
+// met: measured 2.36 % here (60k points, h = 0.148), 1.0-1.8 % at 200k, where it comes from
+// particles held by the stray outliers that lie near the border and survive the outlier removal
+// (docs/JOURNAL.md). The bound below catches a border that runs away, as they all did before
+// the growth was bounded by the data (2.5-3.5 x the area on real height fields).
+TEST(IterativeConsolidation, TerrainTile)
+{
+  const Scan scan = MakeScan("terrain", 60000, 0.02, 0.0, 4, 45.0);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
+  const auto q = RunAndEvaluate(consolidation, scan);
+  Print("terrain  ", q);
+  std::cout << "border growth " << 100 * q->GetBorderGrowth() << " % of D, h "
+            << consolidation->GetComputedSupportRadius() << "\n";
+  EXPECT_EQ(warnings.Count, 0);
+  EXPECT_LE(q->GetOutlierResidue(), 0.001);
+  EXPECT_LE(q->GetAccuracyMean(), 0.0005);
+  EXPECT_GE(q->GetCompleteness(1), 0.97);
+  EXPECT_LE(q->GetBorderGrowth(), 0.03);
+  EXPECT_EQ(q->GetNumberOfPieces(), 1);
+}
+
+// Five separate pieces 0.03, 0.05, 0.08 and 0.12 apart, seen from four sides 20 degrees above,
+// 2 % outliers, 200k points (h = 0.064): the gaps from 0.05 (0.8 h) up stay open, so the output
+// has at least four pieces; the gap of 0.03 (0.47 h) is bridged, as it is without the repulsion
+// (the fits of one h span both walls). Measured: 4 pieces; 11-1681 points inside the open gaps,
+// where the fills of the unseen facing walls bulge into them (residue 1.7 %, docs/JOURNAL.md).
+TEST(IterativeConsolidation, PiecesStayApart)
+{
+  const Scan scan = MakeScan("pieces", 200000, 0.02, 0.0, 4, 20.0);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  const auto q = RunAndEvaluate(consolidation, scan);
+  Print("pieces   ", q);
+  std::cout << "pieces " << q->GetNumberOfPieces() << " (reference "
+            << q->GetNumberOfReferencePieces() << "), h "
+            << consolidation->GetComputedSupportRadius() << "\n";
+  EXPECT_EQ(q->GetNumberOfReferencePieces(), 5);
+  EXPECT_GE(q->GetNumberOfPieces(), 4);
 }

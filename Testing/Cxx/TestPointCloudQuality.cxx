@@ -194,7 +194,8 @@ double WorstDistanceError(const std::vector<std::array<double, 3>>& xyz, vtkPoly
 
 const char* const FigureNames[] = { "Points", "AccuracyMean", "AccuracyMedian", "AccuracyP95",
   "AccuracyMax", "OutlierResidue", "Completeness005", "Completeness01", "Completeness02",
-  "HoleFill", "HoleSamples", "UniformityCV", "UniformityP95OverMedian", "Chamfer", "Diagonal" };
+  "HoleFill", "HoleSamples", "UniformityCV", "UniformityP95OverMedian", "Chamfer", "BorderGrowth",
+  "Pieces", "ReferencePieces", "Diagonal" };
 
 std::vector<double> Getters(vtkPointCloudQuality* q)
 {
@@ -202,7 +203,9 @@ std::vector<double> Getters(vtkPointCloudQuality* q)
     q->GetAccuracyMedian(), q->GetAccuracyP95(), q->GetAccuracyMax(), q->GetOutlierResidue(),
     q->GetCompleteness(0), q->GetCompleteness(1), q->GetCompleteness(2), q->GetHoleFill(),
     static_cast<double>(q->GetNumberOfHoleSamples()), q->GetUniformityCV(),
-    q->GetUniformityP95OverMedian(), q->GetChamfer(), q->GetDiagonal() };
+    q->GetUniformityP95OverMedian(), q->GetChamfer(), q->GetBorderGrowth(),
+    static_cast<double>(q->GetNumberOfPieces()),
+    static_cast<double>(q->GetNumberOfReferencePieces()), q->GetDiagonal() };
 }
 
 bool SameOrBothNan(double a, double b)
@@ -631,13 +634,13 @@ TEST(PointCloudQuality, TableAndFieldDataEqualTheGetters)
   const std::vector<double> getters = Getters(q);
   vtkTable* table = q->GetFiguresOutput();
   ASSERT_NE(table, nullptr);
-  ASSERT_EQ(table->GetNumberOfRows(), 15);
+  ASSERT_EQ(table->GetNumberOfRows(), 18);
   auto names = vtkStringArray::SafeDownCast(table->GetColumnByName("Figure"));
   auto values = vtkDoubleArray::SafeDownCast(table->GetColumnByName("Value"));
   ASSERT_NE(names, nullptr);
   ASSERT_NE(values, nullptr);
   vtkFieldData* fd = q->GetOutput()->GetFieldData();
-  for (int i = 0; i < 15; ++i)
+  for (int i = 0; i < 18; ++i)
   {
     EXPECT_EQ(names->GetValue(i), FigureNames[i]);
     EXPECT_TRUE(SameOrBothNan(values->GetValue(i), getters[i])) << FigureNames[i];
@@ -646,11 +649,14 @@ TEST(PointCloudQuality, TableAndFieldDataEqualTheGetters)
     ASSERT_EQ(array->GetNumberOfTuples(), 1);
     EXPECT_TRUE(SameOrBothNan(array->GetValue(0), getters[i])) << FigureNames[i];
   }
-  // Every figure is defined here.
+  // Every figure is defined here, but the border growth of a closed reference.
   for (std::size_t i = 0; i < getters.size(); ++i)
   {
-    EXPECT_FALSE(std::isnan(getters[i])) << FigureNames[i];
+    EXPECT_EQ(std::isnan(getters[i]), std::string(FigureNames[i]) == "BorderGrowth")
+      << FigureNames[i];
   }
+  EXPECT_EQ(q->GetNumberOfPieces(), 1);
+  EXPECT_EQ(q->GetNumberOfReferencePieces(), 1);
   // The input's own field data passes through, and the input itself is left untouched.
   EXPECT_NE(fd->GetAbstractArray("UserFigure"), nullptr);
   EXPECT_EQ(cloud->GetFieldData()->GetAbstractArray("AccuracyMean"), nullptr);
@@ -931,3 +937,144 @@ TEST(PointCloudQuality, CompletenessRadiiAndClamps)
 }
 
 } // namespace
+
+namespace
+{
+// The square [-1, 1]^2 in the plane z = 0 as a grid of 20 x 20 squares (two triangles each),
+// with shared corners or, as a triangle soup, with three corners of its own per triangle.
+vtkSmartPointer<vtkPolyData> MakeSquare(bool soup)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> triangles;
+  const auto corner = [](int i, int j) {
+    return std::array<double, 3>{ -1.0 + 0.1 * i, -1.0 + 0.1 * j, 0.0 };
+  };
+  for (int j = 0; j <= 20 && !soup; ++j)
+  {
+    for (int i = 0; i <= 20; ++i)
+    {
+      points->InsertNextPoint(corner(i, j).data());
+    }
+  }
+  for (int j = 0; j < 20; ++j)
+  {
+    for (int i = 0; i < 20; ++i)
+    {
+      const std::array<int, 2> quad[4] = { { i, j }, { i + 1, j }, { i + 1, j + 1 }, { i, j + 1 } };
+      for (const std::array<int, 3>& t :
+        { std::array<int, 3>{ 0, 1, 2 }, std::array<int, 3>{ 0, 2, 3 } })
+      {
+        vtkIdType ids[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          const auto& q = quad[t[k]];
+          ids[k] = soup ? points->InsertNextPoint(corner(q[0], q[1]).data()) : q[1] * 21 + q[0];
+        }
+        triangles->InsertNextCell(3, ids);
+      }
+    }
+  }
+  auto square = vtkSmartPointer<vtkPolyData>::New();
+  square->SetPoints(points);
+  square->SetPolys(triangles);
+  return square;
+}
+} // namespace
+
+// Border growth: of the points whose nearest surface point is on the square's border, the
+// farthest; a point high above the inside is far but not past the border. The same with the
+// square as a triangle soup; a closed reference has no border (NaN).
+TEST(PointCloudQuality, BorderGrowth)
+{
+  std::vector<std::array<double, 3>> xyz;
+  for (int j = 0; j < 50; ++j)
+  {
+    for (int i = 0; i < 50; ++i)
+    {
+      xyz.push_back({ -0.98 + 0.04 * i, -0.98 + 0.04 * j, 0.0 });
+    }
+  }
+  const double diagonal = 2.0 * std::sqrt(2.0);
+  for (const bool soup : { false, true })
+  {
+    SCOPED_TRACE(soup ? "triangle soup" : "shared corners");
+    auto inside = Measure(MakeCloud(xyz), MakeSquare(soup));
+    EXPECT_EQ(inside->GetBorderGrowth(), 0.0);
+    EXPECT_EQ(inside->GetNumberOfReferencePieces(), 1);
+    auto past = xyz;
+    past.push_back({ 1.05, 0.0, 0.0 });    // 0.05 past the edge x = 1
+    past.push_back({ 0.5, 1.036, 0.048 }); // 0.06 from the edge y = 1
+    past.push_back({ -1.03, -1.04, 0.0 }); // 0.05 from the corner
+    past.push_back({ 0.0, 0.0, 0.2 });     // above the inside
+    auto q = Measure(MakeCloud(past), MakeSquare(soup));
+    EXPECT_NEAR(q->GetBorderGrowth(), 0.06 / diagonal, 1e-12);
+    EXPECT_NEAR(q->GetAccuracyMax(), 0.2 / diagonal, 1e-12);
+  }
+  auto closed = Measure(MakeCloud(SpherePoints(1000, 71, 1.1)), MakeSphere());
+  EXPECT_TRUE(std::isnan(closed->GetBorderGrowth()));
+}
+
+// Pieces: two spheres 0.5 apart are two pieces, and stay two with a few stray points; points
+// on two spheres with a gap narrower than their spacing are one. The reference's pieces are
+// counted from its triangles.
+TEST(PointCloudQuality, Pieces)
+{
+  const auto shifted = [](std::vector<std::array<double, 3>> xyz, double dx)
+  {
+    for (auto& p : xyz)
+    {
+      p[0] += dx;
+    }
+    return xyz;
+  };
+  const auto both =
+    [](std::vector<std::array<double, 3>> a, const std::vector<std::array<double, 3>>& b)
+  {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  vtkNew<vtkPolyData> twoSpheres;
+  {
+    auto left = MakeSphere(), right = MakeSphere();
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> triangles;
+    for (const auto& sphere : { std::make_pair(left, -1.25), std::make_pair(right, 1.25) })
+    {
+      const vtkIdType offset = points->GetNumberOfPoints();
+      for (vtkIdType i = 0; i < sphere.first->GetNumberOfPoints(); ++i)
+      {
+        double x[3];
+        sphere.first->GetPoint(i, x);
+        points->InsertNextPoint(x[0] + sphere.second, x[1], x[2]);
+      }
+      vtkIdType npts;
+      const vtkIdType* pts;
+      vtkCellArray* polys = sphere.first->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+      {
+        std::vector<vtkIdType> ids(pts, pts + npts);
+        for (vtkIdType& id : ids)
+        {
+          id += offset;
+        }
+        triangles->InsertNextCell(npts, ids.data());
+      }
+    }
+    twoSpheres->SetPoints(points);
+    twoSpheres->SetPolys(triangles);
+  }
+  const auto sphere = SpherePoints(20000, 72, 1.0);
+  auto apart = both(shifted(sphere, -1.25), shifted(sphere, 1.25));
+  auto q = Measure(MakeCloud(apart), twoSpheres);
+  EXPECT_EQ(q->GetNumberOfPieces(), 2);
+  EXPECT_EQ(q->GetNumberOfReferencePieces(), 2);
+  for (int k = 0; k < 5; ++k)
+  {
+    apart.push_back({ 0.0, 0.3 * k, 2.0 });
+  }
+  EXPECT_EQ(Measure(MakeCloud(apart), twoSpheres)->GetNumberOfPieces(), 2);
+  // 20000 random points on a unit sphere: nearest neighbours about 0.013 apart, joined within
+  // 3 x that; a gap of 0.01 is bridged.
+  auto touching = both(shifted(sphere, -1.005), shifted(sphere, 1.005));
+  EXPECT_EQ(Measure(MakeCloud(touching), twoSpheres)->GetNumberOfPieces(), 1);
+}

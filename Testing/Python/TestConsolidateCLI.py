@@ -45,7 +45,8 @@ class ConsolidateCLI(unittest.TestCase):
         with open(out) as f:
             e = json.load(f)
         self.assertEqual(set(e), {"points", "accuracy", "outlier_residue", "completeness",
-                                  "hole_fill", "uniformity", "chamfer"})
+                                  "hole_fill", "uniformity", "chamfer", "border_growth",
+                                  "pieces", "reference_pieces"})
         self.assertEqual(set(e["accuracy"]), {"mean", "median", "p95", "max"})
         self.assertEqual(set(e["completeness"]), {"0.005", "0.01", "0.02"})
         self.assertEqual(set(e["uniformity"]), {"nn_cv", "p95_over_median"})
