@@ -1,12 +1,14 @@
 #include "vtkIterativeConsolidation.h"
 
 #include "vtkAPSSRepulsion.h"
+#include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkConsolidationSelection.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -367,67 +369,6 @@ vtkSmartPointer<vtkPolyData> RemoveIsolated(vtkPolyData* points, vtkIdType& remo
   return kept;
 }
 
-// Input that is no surface at the scale h: a particle lies on a curve (or a strand thinner than
-// h) when its NonSurfaceNeighbors nearest particles spread along one direction only (PCA,
-// lambda_1 < CurveRatio lambda_2: a disc of neighbours gives about 1, a line of them the square
-// of its width over its length), and in a scattered volume (vegetation, a noise cloud) when the
-// confidence of its normal is below ScatterConfidence (vtkOrientedNormalEstimation's
-// NormalConfidence separates the two sheets of a thin plate first, so a plate stays a surface).
-// The loop treats every particle as a piece of surface and turns curves and clouds into sheets
-// that are not in the data; past NonSurfaceWarning of the particles it says so.
-constexpr int NonSurfaceNeighbors = 16;
-constexpr double CurveRatio = 0.05;
-constexpr double ScatterConfidence = 0.5;
-constexpr double NonSurfaceWarning = 0.2;
-
-struct NonSurface
-{
-  double Curves = 0.0;    ///< fraction of the particles on curves
-  double Scattered = 0.0; ///< fraction in scattered volumes
-};
-
-NonSurface MeasureNonSurface(vtkPolyData* particles)
-{
-  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(particles->GetPoints());
-  const vtkIdType n = particles->GetNumberOfPoints();
-  vtkDataArray* confidence = particles->GetPointData()->GetArray("NormalConfidence");
-  NonSurface result;
-  if (n <= NonSurfaceNeighbors || !confidence)
-  {
-    return result;
-  }
-  const double start = vtkPointCloudUtilities::KNearestStartingRadius(
-    xyz, NonSurfaceNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(particles));
-  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, start);
-  std::vector<unsigned char> kind(static_cast<std::size_t>(n), 0);
-  vtkPointCloudUtilities::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      std::vector<std::pair<double, std::int64_t>> nearest;
-      std::vector<std::int64_t> ids;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        if (confidence->GetComponent(i, 0) < ScatterConfidence)
-        {
-          kind[i] = 2;
-          continue;
-        }
-        grid.NearestSorted(&xyz[3 * i], NonSurfaceNeighbors + 1, start, nearest);
-        ids.clear();
-        for (const auto& neighbour : nearest)
-        {
-          ids.push_back(neighbour.second);
-        }
-        const pcc::PCANormalResult pca =
-          pcc::PCANormal(grid.Coordinates.data(), ids.data(), ids.size());
-        kind[i] = pca.Eigenvalues[1] < CurveRatio * pca.Eigenvalues[2] ? 1 : 0;
-      }
-    });
-  result.Curves = static_cast<double>(std::count(kind.begin(), kind.end(), 1)) / n;
-  result.Scattered = static_cast<double>(std::count(kind.begin(), kind.end(), 2)) / n;
-  return result;
-}
-
 // `moved` (the repulsion's output, in the order of `before`) with every particle whose flag in
 // `keep` is 0 put back where it was in `before`.
 void HoldBack(vtkPolyData* moved, vtkPolyData* before, const std::vector<unsigned char>& keep)
@@ -576,6 +517,158 @@ std::vector<unsigned char> Supported(
       }
     });
   return supported;
+}
+
+// Input that is no surface at the scale h: a particle lies on a curve (or a strand thinner than
+// h) when its NonSurfaceNeighbors nearest particles spread along one direction only (PCA,
+// lambda_1 < CurveRatio lambda_2: a disc of neighbours gives about 1, a line of them the square
+// of its width over its length), and in a scattered volume (vegetation, a noise cloud) when the
+// confidence of its normal is below ScatterConfidence (vtkOrientedNormalEstimation's
+// NormalConfidence separates the two sheets of a thin plate first, so a plate stays a surface).
+// The loop treats every particle as a piece of surface and would turn curves and clouds into
+// sheets that are not in the data. Past NonSurfaceWarning of the particles it says so, and the
+// particles in regions on no surface (SetAside) leave the loop and come out as they are. Below
+// it (the scans of the built-in shapes: at most 4 %, near outliers over the surface) nothing
+// changes: the repulsion projects those particles onto the surface, and set aside they came out
+// where they were (the NN CV of the eared head's Fig. 10 scan 0.158 -> 0.173).
+constexpr int NonSurfaceNeighbors = 16;
+constexpr double CurveRatio = 0.05;
+constexpr double ScatterConfidence = 0.5;
+constexpr double NonSurfaceWarning = 0.2;
+// Where fewer than SurfaceMinimum of the particles are left on a surface, the input is taken
+// for no surface at all (a figure-eight curve leaves 3 % at its crossing): nothing is
+// consolidated, and the outputs are the set-aside particles.
+constexpr double SurfaceMinimum = 0.1;
+
+struct NonSurface
+{
+  std::vector<unsigned char> Kind; ///< per particle: 0 surface, 1 curve, 2 scattered
+  double Curves = 0.0;             ///< fraction of the particles on curves
+  double Scattered = 0.0;          ///< fraction in scattered volumes
+};
+
+NonSurface MeasureNonSurface(vtkPolyData* particles)
+{
+  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(particles->GetPoints());
+  const vtkIdType n = particles->GetNumberOfPoints();
+  vtkDataArray* confidence = particles->GetPointData()->GetArray("NormalConfidence");
+  NonSurface result;
+  result.Kind.assign(static_cast<std::size_t>(n), 0);
+  if (n <= NonSurfaceNeighbors || !confidence)
+  {
+    return result;
+  }
+  const double start = vtkPointCloudUtilities::KNearestStartingRadius(
+    xyz, NonSurfaceNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(particles));
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, start);
+  std::vector<unsigned char>& kind = result.Kind;
+  vtkPointCloudUtilities::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<std::pair<double, std::int64_t>> nearest;
+      std::vector<std::int64_t> ids;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        if (confidence->GetComponent(i, 0) < ScatterConfidence)
+        {
+          kind[i] = 2;
+          continue;
+        }
+        grid.NearestSorted(&xyz[3 * i], NonSurfaceNeighbors + 1, start, nearest);
+        ids.clear();
+        for (const auto& neighbour : nearest)
+        {
+          ids.push_back(neighbour.second);
+        }
+        const pcc::PCANormalResult pca =
+          pcc::PCANormal(grid.Coordinates.data(), ids.data(), ids.size());
+        kind[i] = pca.Eigenvalues[1] < CurveRatio * pca.Eigenvalues[2] ? 1 : 0;
+      }
+    });
+  result.Curves = static_cast<double>(std::count(kind.begin(), kind.end(), 1)) / n;
+  result.Scattered = static_cast<double>(std::count(kind.begin(), kind.end(), 2)) / n;
+  return result;
+}
+
+// The particles that leave the loop (see NonSurfaceWarning): those where at least half of the
+// NonSurfaceNeighbors + 1 nearest particles (itself included) lie on no surface (`kind`
+// nonzero). The vote keeps the few near outliers over a surface, which the repulsion projects
+// onto it, and takes the particles of a vegetation blob whose own neighbourhood happens to look
+// flat.
+std::vector<unsigned char> SetAside(vtkPolyData* particles, const std::vector<unsigned char>& kind)
+{
+  const vtkIdType n = particles->GetNumberOfPoints();
+  std::vector<unsigned char> aside(static_cast<std::size_t>(n), 0);
+  if (n <= NonSurfaceNeighbors ||
+    std::find_if(kind.begin(), kind.end(), [](unsigned char k) { return k != 0; }) == kind.end())
+  {
+    return aside;
+  }
+  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(particles->GetPoints());
+  const double start = vtkPointCloudUtilities::KNearestStartingRadius(
+    xyz, NonSurfaceNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(particles));
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, start);
+  vtkPointCloudUtilities::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<std::pair<double, std::int64_t>> nearest;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        grid.Nearest(&xyz[3 * i], NonSurfaceNeighbors + 1, start, nearest);
+        const auto votes = std::count_if(nearest.begin(), nearest.end(),
+          [&](const std::pair<double, std::int64_t>& p) { return kind[p.second] != 0; });
+        aside[i] = 2 * votes >= static_cast<std::ptrdiff_t>(nearest.size());
+      }
+    });
+  return aside;
+}
+
+// `set` with the flag array NoSurface (unsigned char, all `value`) and vertex cells.
+vtkSmartPointer<vtkPolyData> Flagged(vtkPolyData* set, unsigned char value)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(set);
+  vtkNew<vtkUnsignedCharArray> flags;
+  flags->SetName("NoSurface");
+  flags->SetNumberOfValues(set->GetNumberOfPoints());
+  flags->FillValue(value);
+  out->GetPointData()->AddArray(flags);
+  if (out->GetNumberOfCells() == 0)
+  {
+    vtkPointCloudUtilities::GenerateVertexCells(out);
+  }
+  return out;
+}
+
+// The set-aside particles as consolidated output points, with the refinement's arrays: their
+// normals, Inserted 0 and Iteration -1 (as the refinement gives its particles), NoSurface 1.
+vtkSmartPointer<vtkPolyData> AsideOutput(vtkPolyData* aside)
+{
+  const vtkIdType n = aside->GetNumberOfPoints();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(aside->GetPoints());
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  vtkDataArray* own = NormalsOf(aside);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double m[3] = { 0.0, 0.0, 0.0 };
+    if (own)
+    {
+      own->GetTuple(i, m);
+    }
+    normals->SetTuple(i, m);
+  }
+  out->GetPointData()->SetNormals(normals);
+  out->GetPointData()->AddArray(Flags("Inserted", n, 0));
+  vtkNew<vtkIntArray> iteration;
+  iteration->SetName("Iteration");
+  iteration->SetNumberOfValues(n);
+  iteration->FillValue(-1);
+  out->GetPointData()->AddArray(iteration);
+  return Flagged(out, 1);
 }
 
 // The fits of the repulsion weigh a particle by exp(-(d / (ConfidenceScale h))^2), d its distance
@@ -896,6 +989,11 @@ int vtkIterativeConsolidation::RequestData(
   // reach is measured from them.
   ScannedPoints scanned;
   double reach = 0.0;
+  // The first pass's particles on no surface (MeasureNonSurface), and those of them that leave
+  // the loop (SetAside); `surfaceless` when too few others remain for a surface.
+  std::vector<unsigned char> nonSurfaceKind;
+  vtkSmartPointer<vtkPolyData> aside;
+  bool surfaceless = false;
   const auto fail = [&](int pass, Stage stage, const std::string& message)
   {
     vtkErrorMacro("Pass " << pass << ", " << StageNames[stage] << ": " << message);
@@ -994,17 +1092,18 @@ int vtkIterativeConsolidation::RequestData(
     lap(NORMAL_STAGE);
     if (pass == 0)
     {
-      const NonSurface nonSurface = MeasureNonSurface(particles);
+      NonSurface nonSurface = MeasureNonSurface(particles);
+      nonSurfaceKind = std::move(nonSurface.Kind);
       this->NonSurfaceFraction = nonSurface.Curves + nonSurface.Scattered;
       if (this->NonSurfaceFraction > NonSurfaceWarning)
       {
         vtkWarningMacro("the input looks like no surface in places: "
           << std::lround(100.0 * nonSurface.Curves) << " % of the particles lie on curves or "
           << "strands thinner than h = " << h << ", " << std::lround(100.0 * nonSurface.Scattered)
-          << " % in scattered volumes (vegetation, noise); the consolidation makes a surface of "
-             "everything, so it will make sheets there that are not in the data. Remove those "
-             "parts first, or make h smaller (a larger ParticleFraction or a smaller "
-             "SupportRadius) if they are thin parts of a surface");
+          << " % in scattered volumes (vegetation, noise); those farther than h from a surface "
+             "are left out of the consolidation, so that no sheet is made of them, and come out "
+             "as they are (NoSurface 1). If they are thin parts of a surface, make h smaller (a "
+             "larger ParticleFraction or a smaller SupportRadius)");
       }
     }
 
@@ -1041,6 +1140,27 @@ int vtkIterativeConsolidation::RequestData(
       scanned = ScannedPoints(points, h);
       scanned.Orient(particles);
       reach = this->ReachFactor * h;
+      const std::vector<unsigned char> apart = this->NonSurfaceFraction > NonSurfaceWarning
+        ? SetAside(particles, nonSurfaceKind)
+        : std::vector<unsigned char>(static_cast<std::size_t>(particles->GetNumberOfPoints()), 0);
+      const vtkSmartPointer<vtkPolyData> particleAll = particles;
+      if (std::find(apart.begin(), apart.end(), 1) != apart.end())
+      {
+        std::vector<unsigned char> keep(apart.size());
+        std::transform(
+          apart.begin(), apart.end(), keep.begin(), [](unsigned char a) { return !a; });
+        aside = Extract(particles, apart);
+        particles = Extract(particles, keep);
+        vtkPointCloudUtilities::GenerateVertexCells(particles);
+      }
+      if (particles->GetNumberOfPoints() <= NonSurfaceNeighbors ||
+        static_cast<double>(particles->GetNumberOfPoints()) <
+          SurfaceMinimum * static_cast<double>(apart.size()))
+      {
+        surfaceless = true;
+        aside = Keep(particleAll);
+        break;
+      }
     }
     if (this->CheckAbort())
     {
@@ -1163,7 +1283,7 @@ int vtkIterativeConsolidation::RequestData(
 
   // The far particles onto the wide quadric (see FarDistance); in Augmented mode the far merged
   // points too, onto the same quadrics (the input's points never move).
-  if (this->EnableRepulsion && this->RepulsionIterations > 0)
+  if (!surfaceless && this->EnableRepulsion && this->RepulsionIterations > 0)
   {
     const FarSurface surface = MakeFarSurface(particles, scanned, h);
     if (this->OutputMode == AUGMENTED)
@@ -1182,31 +1302,59 @@ int vtkIterativeConsolidation::RequestData(
   // Automatic: the spacing at which the particles' coverage holds as many points as the cleaned
   // input (each sqrt(3) refinement round divides the spacing by sqrt(3), so the output ends with
   // one to three times that many).
+  // (Without a surface, nothing is refined: the spacing of the set-aside particles.)
+  // The surface's particles stand for their share of the inliers: (all particles) / inliers.
+  vtkPolyData* spaced = surfaceless ? aside.GetPointer() : particles.GetPointer();
+  const vtkIdType allParticles =
+    (surfaceless ? 0 : particles->GetNumberOfPoints()) + (aside ? aside->GetNumberOfPoints() : 0);
   this->ComputedTargetSpacing = this->TargetSpacing > 0.0 ? this->TargetSpacing
-                                                          : MeanSpacing(particles) *
-      std::sqrt(static_cast<double>(particles->GetNumberOfPoints()) / static_cast<double>(inliers));
+                                                          : MeanSpacing(spaced) *
+      std::sqrt(static_cast<double>(allParticles) / static_cast<double>(inliers));
+  // The set-aside particles join both outputs, flagged NoSurface (Consolidated mode; in Augmented
+  // mode the input's points stay as they are).
+  const auto withAside = [&](vtkPolyData* surface, vtkPolyData* asideSet, vtkPolyData* out)
+  {
+    if (!aside)
+    {
+      out->ShallowCopy(surface);
+      return;
+    }
+    vtkNew<vtkAppendPolyData> append;
+    if (!surfaceless)
+    {
+      append->AddInputData(Flagged(surface, 0));
+    }
+    append->AddInputData(asideSet);
+    append->Update();
+    out->ShallowCopy(append->GetOutput());
+  };
   if (this->OutputMode == CONSOLIDATED)
   {
     // P and the scanned points are not needed here: released before the refinement, the peak.
     points = nullptr;
     scanned = ScannedPoints();
-    vtkNew<vtkInterpolatoryUpsampling> refinement;
-    refinement->SetInputData(particles);
-    refinement->SetSupportRadius(h);
-    refinement->SetTargetSpacing(this->ComputedTargetSpacing);
-    refinement->OutputUnionOn();
-    const std::string error = runner.Run(refinement, passes * share, 1.0);
-    if (!error.empty())
+    vtkSmartPointer<vtkPolyData> refined = vtkSmartPointer<vtkPolyData>::New();
+    if (!surfaceless)
     {
-      return fail(this->NumberOfIterationsRun, UPSAMPLING_STAGE, error);
+      vtkNew<vtkInterpolatoryUpsampling> refinement;
+      refinement->SetInputData(particles);
+      refinement->SetSupportRadius(h);
+      refinement->SetTargetSpacing(this->ComputedTargetSpacing);
+      refinement->OutputUnionOn();
+      const std::string error = runner.Run(refinement, passes * share, 1.0);
+      if (!error.empty())
+      {
+        return fail(this->NumberOfIterationsRun, UPSAMPLING_STAGE, error);
+      }
+      refined = refinement->GetOutput();
     }
-    output->ShallowCopy(refinement->GetOutput());
+    withAside(refined, aside ? AsideOutput(aside).GetPointer() : nullptr, output);
   }
   else
   {
     output->ShallowCopy(points);
   }
-  particleOutput->ShallowCopy(particles);
+  withAside(particles, aside ? Flagged(aside, 1).GetPointer() : nullptr, particleOutput);
 
   const auto addInts = [&](const char* name, const std::vector<int>& values)
   {

@@ -17,7 +17,13 @@
  *    (vtkMeanShiftOutlierRemoval), then every point of P farther than h from the up-sampled clean
  *    particles leaves P (vtkConsolidationSelection, RemoveFar);
  * 3. oriented normals on the particles (vtkOrientedNormalEstimation, MST, with the quadric fit,
- *    which stays right at the open edge of the scanned patch);
+ *    which stays right at the open edge of the scanned patch); in pass 0 the particles are then
+ *    classified: on a curve (their 16 nearest spread along one direction; a strand thinner than
+ *    h is one), in a scattered volume (a normal of low confidence), or on a surface. When more
+ *    than a fifth lie on no surface the filter warns, and the particles in regions on no surface
+ *    (half their 17 nearest or more) leave the loop and come out as they are, flagged NoSurface
+ *    = 1 (with fewer than a tenth left on a surface, nothing is consolidated); below a fifth
+ *    nothing changes (NonSurfaceFraction reports the share);
  * 4. with EnableRepulsion: the repulsion of the Alive particles along the APSS (vtkAPSSRepulsion,
  *    QUADRIC_FIT, two projections a step), which extrapolates the surface into the regions the
  *    scanner missed, no farther than ReachFactor x h from a scanned point, and off the data
@@ -47,7 +53,9 @@
  * points), Iteration (-1 for particles, 0 for refined points) and vertex cells: denoised, uniform,
  * outlier-free. OutputMode Augmented: P at the end, the input's inliers untouched (their point data
  * kept) plus the merged points, with Inserted and Iteration (-1 for input points). Output 1: the
- * final particles with Normals, Alive and Frozen.
+ * final particles with Normals, Alive and Frozen. Where particles on no surface were set aside
+ * (above), outputs 0 (Consolidated) and 1 hold them too, and an unsigned char array NoSurface
+ * (1 for them, 0 for the rest).
  *
  * Every length is automatic unless set: h = SupportRadius or 2.25 Lavg of pass 0's WLOP, used by
  * every stage of every pass; the computed values and per-pass counts are reported (Get...() and

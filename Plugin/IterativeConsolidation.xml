@@ -222,8 +222,9 @@
         <SimpleDoubleInformationHelper/>
         <Documentation>
           Fraction of the first pass's particles that lie on curves (or strands thinner than h) or in
-          scattered volumes (vegetation, noise) rather than on a surface. Above 0.2 the filter warns:
-          it makes a surface of everything, so it makes sheets there that are not in the data.
+          scattered volumes (vegetation, noise) rather than on a surface. Above 0.2 the filter warns,
+          and the particles in the regions on no surface come out as they are, marked NoSurface = 1,
+          instead of being made into sheets.
         </Documentation>
       </DoubleVectorProperty>
 

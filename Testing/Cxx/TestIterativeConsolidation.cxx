@@ -603,9 +603,12 @@ vtkSmartPointer<vtkPolyData> CloudOf(const std::vector<std::array<double, 3>>& x
 }
 } // namespace
 
-// Input that is no surface at the scale h is named: a noisy helix (a curve) and a ground plane
-// under scattered blobs (vegetation) warn, with the fraction of the particles that lie on curves
-// or in scattered volumes; a scanned surface does not. The bed's scans of every built-in shape
+// Input that is no surface at the scale h is named and made no sheet of: a noisy helix (a
+// curve) and a ground plane under scattered blobs (vegetation) warn, with the fraction of the
+// particles that lie on curves or in scattered volumes, and those particles come out as they
+// are, flagged NoSurface (the helix: all of them, within 0.009 of the curve; the blobs: 897 of
+// 20,748 output points, with 159 points of the consolidated ground above z = 0.1). A scanned
+// surface does not warn and has no flags. The bed's scans of every built-in shape
 // (two and four views, box and near outliers) give at most 4 % (docs/JOURNAL.md), the helix
 // all of them (1.0), the plane under blobs with half the points 0.36.
 TEST(IterativeConsolidation, InputThatIsNoSurfaceIsNamed)
@@ -661,6 +664,53 @@ TEST(IterativeConsolidation, InputThatIsNoSurfaceIsNamed)
     EXPECT_GE(consolidation->GetNonSurfaceFraction(), c.Least);
     EXPECT_LE(consolidation->GetNonSurfaceFraction(), c.Most);
     EXPECT_EQ(warnings.Count, c.Least > 0.0 ? 1 : 0);
+    vtkPolyData* out = consolidation->GetOutput();
+    vtkDataArray* flags = out->GetPointData()->GetArray("NoSurface");
+    vtkIdType flagged = 0, high = 0, highSurface = 0;
+    double farthest = 0.0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      out->GetPoint(i, x);
+      const bool none = flags && flags->GetComponent(i, 0) != 0.0;
+      flagged += none;
+      high += x[2] > 0.1;
+      highSurface += !none && x[2] > 0.1;
+      if (c.Points == cases[0].Points)
+      {
+        // Distance to the helix, over its points 0.001 apart in t.
+        double best = std::numeric_limits<double>::infinity();
+        for (int k = 0; k <= 18850; ++k)
+        {
+          const double t = 0.001 * k;
+          best = std::min(best, std::hypot(x[0] - std::cos(t), x[1] - std::sin(t), x[2] - 0.1 * t));
+        }
+        farthest = std::max(farthest, best);
+      }
+    }
+    std::cout << c.Name << ": " << out->GetNumberOfPoints() << " points out, " << flagged
+              << " flagged NoSurface, " << high << " above z = 0.1 (" << highSurface
+              << " of them not flagged), farthest from the helix " << farthest << "\n";
+    if (c.Points == cases[0].Points)
+    {
+      // No surface at all: the particles come out as they are, on the curve (noise 0.005).
+      EXPECT_EQ(flagged, out->GetNumberOfPoints());
+      EXPECT_EQ(consolidation->GetNumberOfIterationsRun(), 0);
+      EXPECT_LE(out->GetNumberOfPoints(), 6000 / 4);
+      EXPECT_LE(farthest, 0.02);
+    }
+    else if (c.Points == cases[1].Points)
+    {
+      // The ground is consolidated; the blobs come out as their particles, with no sheet
+      // through them.
+      EXPECT_GT(flagged, 500);
+      EXPECT_GE(out->GetNumberOfPoints() - flagged, 6000);
+      EXPECT_LE(highSurface, out->GetNumberOfPoints() / 50);
+    }
+    else
+    {
+      EXPECT_EQ(flags, nullptr);
+    }
   }
 }
 
