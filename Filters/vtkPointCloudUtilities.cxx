@@ -657,7 +657,9 @@ pcc::BucketedPoints vtkPointCloudUtilities::BucketPoints(
     grid.Divisions[axis] = static_cast<int>(std::max(1.0, std::floor(divisions[axis] * shrink)));
     const double spacing = (bounds[2 * axis + 1] - bounds[2 * axis]) / grid.Divisions[axis];
     grid.Origin[axis] = bounds[2 * axis];
-    grid.InverseSpacing[axis] = 1.0 / spacing;
+    // Inflate() adds too little to lift a flat axis far from the origin (points at 5e99 that
+    // share x): one bucket across it, which every coordinate falls in.
+    grid.InverseSpacing[axis] = spacing > 0.0 ? 1.0 / spacing : 0.0;
   }
   const std::int64_t row = grid.Divisions[0];
   const std::int64_t slab = row * grid.Divisions[1];

@@ -167,6 +167,20 @@ TEST(PointCloudUtilities, BucketPointsOnFlatAndDegenerateSets)
   }
 }
 
+// A flat axis far from the origin: the inflation of the bounds is lost to rounding at 5e99, so
+// the axis gets one bucket (InverseSpacing 0) instead of a zero spacing and NaN bucket indices.
+TEST(PointCloudUtilities, BucketPointsOnAFlatAxisFarFromTheOrigin)
+{
+  const std::vector<double> xyz = { 5e99, 0.0, 0.0, 5e99, 1.0, 0.0, 5e99, 0.0, 1.0, 5e99, 1.0,
+    1.0 };
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, 0.5);
+  EXPECT_EQ(grid.Divisions[0], 1);
+  EXPECT_EQ(grid.InverseSpacing[0], 0.0);
+  std::size_t found = 0;
+  grid.Near(xyz.data(), 1.5)([&](std::int64_t, const double*) { ++found; });
+  EXPECT_EQ(found, 4u);
+}
+
 TEST(PointCloudUtilities, BucketPointsCoarsensBeyondFourBucketsAPoint)
 {
   const double low[3] = { 0.0, 0.0, 0.0 };
