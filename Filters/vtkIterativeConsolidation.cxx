@@ -535,9 +535,9 @@ constexpr int NonSurfaceNeighbors = 16;
 constexpr double CurveRatio = 0.05;
 constexpr double ScatterConfidence = 0.5;
 constexpr double NonSurfaceWarning = 0.2;
-// Where fewer than SurfaceMinimum of the particles are left on a surface, the input is taken
-// for no surface at all (a figure-eight curve leaves 3 % at its crossing): nothing is
-// consolidated, and the outputs are the set-aside particles.
+// Where fewer than SurfaceMinimum of the particles are left on a surface after a set-aside, the
+// input is taken for no surface at all (a figure-eight curve leaves 3 % at its crossing):
+// nothing is consolidated, and the outputs are all the particles, flagged NoSurface 1.
 constexpr double SurfaceMinimum = 0.1;
 
 struct NonSurface
@@ -1100,10 +1100,10 @@ int vtkIterativeConsolidation::RequestData(
         vtkWarningMacro("the input looks like no surface in places: "
           << std::lround(100.0 * nonSurface.Curves) << " % of the particles lie on curves or "
           << "strands thinner than h = " << h << ", " << std::lround(100.0 * nonSurface.Scattered)
-          << " % in scattered volumes (vegetation, noise); those farther than h from a surface "
-             "are left out of the consolidation, so that no sheet is made of them, and come out "
-             "as they are (NoSurface 1). If they are thin parts of a surface, make h smaller (a "
-             "larger ParticleFraction or a smaller SupportRadius)");
+          << " % in scattered volumes (vegetation, noise); the particles where half of their "
+             "nearest are on no surface are left out of the consolidation, so that no sheet is "
+             "made of them, and come out as they are (NoSurface 1). If they are thin parts of a "
+             "surface, make h smaller (a larger ParticleFraction or a smaller SupportRadius)");
       }
     }
 
@@ -1153,9 +1153,10 @@ int vtkIterativeConsolidation::RequestData(
         particles = Extract(particles, keep);
         vtkPointCloudUtilities::GenerateVertexCells(particles);
       }
-      if (particles->GetNumberOfPoints() <= NonSurfaceNeighbors ||
-        static_cast<double>(particles->GetNumberOfPoints()) <
-          SurfaceMinimum * static_cast<double>(apart.size()))
+      if (aside &&
+        (particles->GetNumberOfPoints() <= NonSurfaceNeighbors ||
+          static_cast<double>(particles->GetNumberOfPoints()) <
+            SurfaceMinimum * static_cast<double>(apart.size())))
       {
         surfaceless = true;
         aside = Keep(particleAll);

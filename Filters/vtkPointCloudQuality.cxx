@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <utility>
@@ -456,15 +457,52 @@ private:
   vtkNew<vtkStaticCellLocator> LargeLocator;
 };
 
-// Distance from x to the nearest point known to `locator`'s data set (thread-safe query).
-// The pieces of `points` (see PieceLink) with points within `link` of each other joined.
-vtkIdType CountPieces(vtkPointSet* points, double link)
+// The pieces of `points` (see PieceLink). Coincident points count as one place (with their
+// multiplicity in the piece sizes): the link is 3 x the median distance from a place to the
+// nearest other, so duplicates do not make it 0.
+vtkIdType CountPieces(vtkPointSet* points)
 {
-  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(points->GetPoints());
-  const std::size_t n = xyz.size() / 3;
-  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, link);
-  DisjointSets sets(n);
-  for (std::size_t s = 0; link > 0.0 && s < n; ++s)
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> sorted(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->GetPoint(i, sorted[i].data());
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> places;
+  std::vector<std::size_t> multiplicity;
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+  {
+    if (k > 0 && sorted[k] == sorted[k - 1])
+    {
+      ++multiplicity.back();
+      continue;
+    }
+    places.insert(places.end(), sorted[k].begin(), sorted[k].end());
+    multiplicity.push_back(1);
+  }
+  const std::size_t m = multiplicity.size();
+  if (m < 2)
+  {
+    return m;
+  }
+  const double start = vtkPointCloudUtilities::KNearestStartingRadius(
+    places, 1, vtkPointCloudUtilities::GetBoundingBoxDiagonal(points));
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(places, start);
+  std::vector<double> nearest(m);
+  vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(m),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<std::pair<double, std::int64_t>> two;
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        grid.NearestSorted(&grid.Coordinates[3 * s], 2, start, two);
+        nearest[s] = std::sqrt(two[1].first);
+      }
+    });
+  const double link = PieceLink * pcc::Summarize(nearest).Median;
+  DisjointSets sets(m);
+  for (std::size_t s = 0; s < m; ++s)
   {
     const double* x = &grid.Coordinates[3 * s];
     grid.Near(x, link)(
@@ -476,16 +514,17 @@ vtkIdType CountPieces(vtkPointSet* points, double link)
         }
       });
   }
-  std::vector<std::size_t> sizes(n, 0);
-  for (std::size_t s = 0; s < n; ++s)
+  std::vector<std::size_t> sizes(m, 0);
+  for (std::size_t s = 0; s < m; ++s)
   {
-    ++sizes[sets.Find(s)];
+    sizes[sets.Find(s)] += multiplicity[grid.Ids[s]];
   }
   const double smallest = std::max(1.0, std::ceil(PieceFraction * static_cast<double>(n)));
   return static_cast<vtkIdType>(std::count_if(sizes.begin(), sizes.end(),
     [smallest](std::size_t size) { return static_cast<double>(size) >= smallest; }));
 }
 
+// Distance from x to the nearest point known to `locator`'s data set (thread-safe query).
 double DistanceToNearest(vtkStaticPointLocator* locator, vtkPointSet* points, const double x[3])
 {
   double p[3];
@@ -803,8 +842,7 @@ int vtkPointCloudQuality::RequestData(vtkInformation* vtkNotUsed(request),
     this->BorderGrowth = growth / diagonal;
   }
   this->NumberOfReferencePieces = topology.Pieces;
-  this->NumberOfPieces =
-    CountPieces(input, n > 1 ? PieceLink * pcc::Summarize(spacing).Median : 0.0);
+  this->NumberOfPieces = CountPieces(input);
 
   // Output 0: input 0 with its distances and the figures.
   if (auto polyInput = vtkPolyData::SafeDownCast(input))

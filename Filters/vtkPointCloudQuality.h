@@ -27,8 +27,8 @@
  *   past a true open border, such as a terrain tile's edge (0 when no point's nearest lies on the
  *   border, NaN for a closed reference). A stray outlier whose nearest surface point is on the
  *   border counts too: read it with the outlier residue;
- * - pieces: the number of pieces of input 0 (points within 3 x the median nearest-neighbour
- *   distance joined) holding at least 0.1 % of its points each, and the number of pieces of the
+ * - pieces: the number of pieces of input 0 (coincident points taken as one, points within 3 x
+ *   the median distance to the nearest other joined) holding at least 0.1 % of its points each, and the number of pieces of the
  *   reference (triangles joined by shared corners): separate parts of the input that a point
  *   set bridged make it one piece fewer;
  * - the number of points, and D itself in world units.

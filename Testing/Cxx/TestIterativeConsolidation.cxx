@@ -712,6 +712,21 @@ TEST(IterativeConsolidation, InputThatIsNoSurfaceIsNamed)
       EXPECT_EQ(flags, nullptr);
     }
   }
+
+  // A small surface (a 60-point plane: 12 particles, fewer than the classification's 16
+  // neighbours) is consolidated as before, with no flags.
+  std::vector<std::array<double, 3>> plane;
+  for (int i = 0; i < 60; ++i)
+  {
+    plane.push_back({ 0.1 * (i % 10), 0.1 * (i / 10), 0.0 });
+  }
+  vtkNew<vtkIterativeConsolidation> small;
+  small->SetInputData(CloudOf(plane));
+  small->SetMaximumNumberOfIterations(1);
+  small->Update();
+  EXPECT_GE(small->GetNumberOfIterationsRun(), 1);
+  EXPECT_GT(small->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(small->GetOutput()->GetPointData()->GetArray("NoSurface"), nullptr);
 }
 
 // A terrain tile seen from four sides 45 degrees above, 2 % outliers: a surface whose border is
@@ -755,4 +770,5 @@ TEST(IterativeConsolidation, PiecesStayApart)
             << consolidation->GetComputedSupportRadius() << "\n";
   EXPECT_EQ(q->GetNumberOfReferencePieces(), 5);
   EXPECT_GE(q->GetNumberOfPieces(), 4);
+  EXPECT_LE(q->GetNumberOfPieces(), 5);
 }

@@ -1073,6 +1073,8 @@ TEST(PointCloudQuality, Pieces)
     apart.push_back({ 0.0, 0.3 * k, 2.0 });
   }
   EXPECT_EQ(Measure(MakeCloud(apart), twoSpheres)->GetNumberOfPieces(), 2);
+  // Every point twice: the median nearest distance is 0, the link is taken over the others.
+  EXPECT_EQ(Measure(MakeCloud(both(apart, apart)), twoSpheres)->GetNumberOfPieces(), 2);
   // 20000 random points on a unit sphere: nearest neighbours about 0.013 apart, joined within
   // 3 x that; a gap of 0.01 is bridged.
   auto touching = both(shifted(sphere, -1.005), shifted(sphere, 1.005));
