@@ -28,9 +28,9 @@
  *   border, NaN for a closed reference). A stray outlier whose nearest surface point is on the
  *   border counts too: read it with the outlier residue;
  * - pieces: the number of pieces of input 0 (coincident points taken as one, points within 3 x
- *   the median distance to the nearest other joined) holding at least 0.1 % of its points each, and the number of pieces of the
- *   reference (triangles joined by shared corners): separate parts of the input that a point
- *   set bridged make it one piece fewer;
+ *   the median distance to the nearest other joined) holding at least 0.1 % of its points
+ *   each, and the number of pieces of the reference (triangles joined by shared corners):
+ *   separate parts of the input that a point set bridged make it one piece fewer;
  * - the number of points, and D itself in world units.
  *
  * Percentiles interpolate linearly between order statistics (pcc::Percentile). A figure that is
