@@ -543,8 +543,10 @@ constexpr double SurfaceMinimum = 0.1;
 struct NonSurface
 {
   std::vector<unsigned char> Kind; ///< per particle: 0 surface, 1 curve, 2 scattered
-  double Curves = 0.0;             ///< fraction of the particles on curves
-  double Scattered = 0.0;          ///< fraction in scattered volumes
+  /// per particle, its NonSurfaceNeighbors + 1 nearest (itself first), as particle ids
+  std::vector<std::int64_t> Nearest;
+  double Curves = 0.0;    ///< fraction of the particles on curves
+  double Scattered = 0.0; ///< fraction in scattered volumes
 };
 
 NonSurface MeasureNonSurface(vtkPolyData* particles)
@@ -562,26 +564,29 @@ NonSurface MeasureNonSurface(vtkPolyData* particles)
     xyz, NonSurfaceNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(particles));
   const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, start);
   std::vector<unsigned char>& kind = result.Kind;
+  const std::size_t k = NonSurfaceNeighbors + 1;
+  result.Nearest.resize(k * static_cast<std::size_t>(n));
   vtkPointCloudUtilities::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<std::pair<double, std::int64_t>> nearest;
-      std::vector<std::int64_t> ids;
+      std::vector<std::int64_t> sorted;
       for (vtkIdType i = begin; i < end; ++i)
       {
+        grid.NearestSorted(&xyz[3 * i], k, start, nearest);
+        sorted.clear();
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          sorted.push_back(nearest[j].second);
+          result.Nearest[k * i + j] = grid.Ids[nearest[j].second];
+        }
         if (confidence->GetComponent(i, 0) < ScatterConfidence)
         {
           kind[i] = 2;
           continue;
         }
-        grid.NearestSorted(&xyz[3 * i], NonSurfaceNeighbors + 1, start, nearest);
-        ids.clear();
-        for (const auto& neighbour : nearest)
-        {
-          ids.push_back(neighbour.second);
-        }
         const pcc::PCANormalResult pca =
-          pcc::PCANormal(grid.Coordinates.data(), ids.data(), ids.size());
+          pcc::PCANormal(grid.Coordinates.data(), sorted.data(), sorted.size());
         kind[i] = pca.Eigenvalues[1] < CurveRatio * pca.Eigenvalues[2] ? 1 : 0;
       }
     });
@@ -595,31 +600,22 @@ NonSurface MeasureNonSurface(vtkPolyData* particles)
 // nonzero). The vote keeps the few near outliers over a surface, which the repulsion projects
 // onto it, and takes the particles of a vegetation blob whose own neighbourhood happens to look
 // flat.
-std::vector<unsigned char> SetAside(vtkPolyData* particles, const std::vector<unsigned char>& kind)
+std::vector<unsigned char> SetAside(const NonSurface& nonSurface)
 {
-  const vtkIdType n = particles->GetNumberOfPoints();
-  std::vector<unsigned char> aside(static_cast<std::size_t>(n), 0);
-  if (n <= NonSurfaceNeighbors ||
-    std::find_if(kind.begin(), kind.end(), [](unsigned char k) { return k != 0; }) == kind.end())
+  const std::vector<unsigned char>& kind = nonSurface.Kind;
+  std::vector<unsigned char> aside(kind.size(), 0);
+  const std::size_t k = NonSurfaceNeighbors + 1;
+  if (nonSurface.Nearest.size() != k * kind.size())
   {
-    return aside;
+    return aside; // too few particles, or no confidences: nothing was classified
   }
-  const std::vector<double> xyz = vtkPointCloudUtilities::GetCoordinates(particles->GetPoints());
-  const double start = vtkPointCloudUtilities::KNearestStartingRadius(
-    xyz, NonSurfaceNeighbors, vtkPointCloudUtilities::GetBoundingBoxDiagonal(particles));
-  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, start);
-  vtkPointCloudUtilities::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      std::vector<std::pair<double, std::int64_t>> nearest;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        grid.Nearest(&xyz[3 * i], NonSurfaceNeighbors + 1, start, nearest);
-        const auto votes = std::count_if(nearest.begin(), nearest.end(),
-          [&](const std::pair<double, std::int64_t>& p) { return kind[p.second] != 0; });
-        aside[i] = 2 * votes >= static_cast<std::ptrdiff_t>(nearest.size());
-      }
-    });
+  for (std::size_t i = 0; i < kind.size(); ++i)
+  {
+    const std::int64_t* nearest = &nonSurface.Nearest[k * i];
+    const auto votes =
+      std::count_if(nearest, nearest + k, [&](std::int64_t j) { return kind[j] != 0; });
+    aside[i] = 2 * static_cast<std::size_t>(votes) >= k;
+  }
   return aside;
 }
 
@@ -989,9 +985,9 @@ int vtkIterativeConsolidation::RequestData(
   // reach is measured from them.
   ScannedPoints scanned;
   double reach = 0.0;
-  // The first pass's particles on no surface (MeasureNonSurface), and those of them that leave
-  // the loop (SetAside); `surfaceless` when too few others remain for a surface.
-  std::vector<unsigned char> nonSurfaceKind;
+  // The first pass's classification (MeasureNonSurface), the particles that leave the loop
+  // (SetAside), and `surfaceless` when too few others remain for a surface.
+  NonSurface nonSurface;
   vtkSmartPointer<vtkPolyData> aside;
   bool surfaceless = false;
   const auto fail = [&](int pass, Stage stage, const std::string& message)
@@ -1092,8 +1088,7 @@ int vtkIterativeConsolidation::RequestData(
     lap(NORMAL_STAGE);
     if (pass == 0)
     {
-      NonSurface nonSurface = MeasureNonSurface(particles);
-      nonSurfaceKind = std::move(nonSurface.Kind);
+      nonSurface = MeasureNonSurface(particles);
       this->NonSurfaceFraction = nonSurface.Curves + nonSurface.Scattered;
       if (this->NonSurfaceFraction > NonSurfaceWarning)
       {
@@ -1141,8 +1136,9 @@ int vtkIterativeConsolidation::RequestData(
       scanned.Orient(particles);
       reach = this->ReachFactor * h;
       const std::vector<unsigned char> apart = this->NonSurfaceFraction > NonSurfaceWarning
-        ? SetAside(particles, nonSurfaceKind)
+        ? SetAside(nonSurface)
         : std::vector<unsigned char>(static_cast<std::size_t>(particles->GetNumberOfPoints()), 0);
+      nonSurface = NonSurface(); // the neighbour lists are not needed past here
       const vtkSmartPointer<vtkPolyData> particleAll = particles;
       if (std::find(apart.begin(), apart.end(), 1) != apart.end())
       {
