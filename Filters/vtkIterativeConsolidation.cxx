@@ -624,11 +624,7 @@ vtkSmartPointer<vtkPolyData> Flagged(vtkPolyData* set, unsigned char value)
 {
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(set);
-  vtkNew<vtkUnsignedCharArray> flags;
-  flags->SetName("NoSurface");
-  flags->SetNumberOfValues(set->GetNumberOfPoints());
-  flags->FillValue(value);
-  out->GetPointData()->AddArray(flags);
+  out->GetPointData()->AddArray(Flags("NoSurface", set->GetNumberOfPoints(), value));
   if (out->GetNumberOfCells() == 0)
   {
     vtkPointCloudUtilities::GenerateVertexCells(out);
@@ -1135,29 +1131,30 @@ int vtkIterativeConsolidation::RequestData(
       scanned = ScannedPoints(points, h);
       scanned.Orient(particles);
       reach = this->ReachFactor * h;
-      const std::vector<unsigned char> apart = this->NonSurfaceFraction > NonSurfaceWarning
-        ? SetAside(nonSurface)
-        : std::vector<unsigned char>(static_cast<std::size_t>(particles->GetNumberOfPoints()), 0);
+      if (this->NonSurfaceFraction > NonSurfaceWarning)
+      {
+        const std::vector<unsigned char> apart = SetAside(nonSurface);
+        const vtkSmartPointer<vtkPolyData> particleAll = particles;
+        if (std::find(apart.begin(), apart.end(), 1) != apart.end())
+        {
+          std::vector<unsigned char> keep(apart.size());
+          std::transform(
+            apart.begin(), apart.end(), keep.begin(), [](unsigned char a) { return !a; });
+          aside = Extract(particles, apart);
+          particles = Extract(particles, keep);
+          vtkPointCloudUtilities::GenerateVertexCells(particles);
+        }
+        if (aside &&
+          (particles->GetNumberOfPoints() <= NonSurfaceNeighbors ||
+            static_cast<double>(particles->GetNumberOfPoints()) <
+              SurfaceMinimum * static_cast<double>(apart.size())))
+        {
+          surfaceless = true;
+          aside = Keep(particleAll);
+          break;
+        }
+      }
       nonSurface = NonSurface(); // the neighbour lists are not needed past here
-      const vtkSmartPointer<vtkPolyData> particleAll = particles;
-      if (std::find(apart.begin(), apart.end(), 1) != apart.end())
-      {
-        std::vector<unsigned char> keep(apart.size());
-        std::transform(
-          apart.begin(), apart.end(), keep.begin(), [](unsigned char a) { return !a; });
-        aside = Extract(particles, apart);
-        particles = Extract(particles, keep);
-        vtkPointCloudUtilities::GenerateVertexCells(particles);
-      }
-      if (aside &&
-        (particles->GetNumberOfPoints() <= NonSurfaceNeighbors ||
-          static_cast<double>(particles->GetNumberOfPoints()) <
-            SurfaceMinimum * static_cast<double>(apart.size())))
-      {
-        surfaceless = true;
-        aside = Keep(particleAll);
-        break;
-      }
     }
     if (this->CheckAbort())
     {

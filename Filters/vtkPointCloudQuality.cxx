@@ -175,9 +175,10 @@ struct DisjointSets
   std::vector<std::size_t> Parent;
 };
 
-// The reference's corners matched by position: each id maps to the smallest id with the same
-// coordinates, so that a triangle soup (an STL file repeats every shared corner) is stitched.
-std::vector<vtkIdType> MatchCorners(vtkPoints* points)
+// Points matched by position: each id maps to the smallest id with the same coordinates (the
+// reference's corners, so that a triangle soup, as an STL file repeats every shared corner, is
+// stitched; input 0's duplicates, for its pieces).
+std::vector<vtkIdType> MatchPositions(vtkPoints* points)
 {
   const vtkIdType n = points->GetNumberOfPoints();
   std::vector<std::pair<std::array<double, 3>, vtkIdType>> sorted(static_cast<std::size_t>(n));
@@ -206,7 +207,7 @@ struct ReferenceTopology
 
 ReferenceTopology FindTopology(const TriangleTable& triangles, vtkPoints* points)
 {
-  const std::vector<vtkIdType> canonical = MatchCorners(points);
+  const std::vector<vtkIdType> canonical = MatchPositions(points);
   std::vector<std::array<vtkIdType, 2>> edges;
   edges.reserve(3 * triangles.Corners.size());
   DisjointSets sets(canonical.size());
@@ -463,23 +464,21 @@ private:
 vtkIdType CountPieces(vtkPointSet* points)
 {
   const vtkIdType n = points->GetNumberOfPoints();
-  std::vector<std::array<double, 3>> sorted(static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    points->GetPoint(i, sorted[i].data());
-  }
-  std::sort(sorted.begin(), sorted.end());
+  const std::vector<vtkIdType> canonical = MatchPositions(points->GetPoints());
   std::vector<double> places;
   std::vector<std::size_t> multiplicity;
-  for (std::size_t k = 0; k < sorted.size(); ++k)
+  std::vector<std::size_t> place(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    if (k > 0 && sorted[k] == sorted[k - 1])
+    if (canonical[i] == i)
     {
-      ++multiplicity.back();
-      continue;
+      double x[3];
+      points->GetPoint(i, x);
+      places.insert(places.end(), x, x + 3);
+      multiplicity.push_back(0);
     }
-    places.insert(places.end(), sorted[k].begin(), sorted[k].end());
-    multiplicity.push_back(1);
+    place[i] = canonical[i] == i ? multiplicity.size() - 1 : place[canonical[i]];
+    ++multiplicity[place[i]];
   }
   const std::size_t m = multiplicity.size();
   if (m < 2)
