@@ -104,12 +104,16 @@ PCC_AVX2_CLONES void MoveParticles(const Moves& m, vtkAlgorithm* algorithm, bool
 {
   const double h = m.Settings.SupportRadius;
   const pcc::GatheredPoints* near = nullptr;
+  const double* facing = nullptr;
+  // Only the points that face the particle's way (pcc::FacingCandidates: the other sheet of a
+  // thin part is not its surface).
   const auto surfaceAt = [&](const double* y)
   {
-    return SurfaceCandidates{
-      pcc::detail::Distance2(y, near->Center) <= m.Margin * m.Margin ? near : nullptr,
-      m.SurfaceGrid.Near(y, h)
-    };
+    return pcc::Facing(
+      SurfaceCandidates{
+        pcc::detail::Distance2(y, near->Center) <= m.Margin * m.Margin ? near : nullptr,
+        m.SurfaceGrid.Near(y, h) },
+      m.SurfacePoints, facing);
   };
   for (vtkIdType v = begin; v < end; ++v)
   {
@@ -132,6 +136,7 @@ PCC_AVX2_CLONES void MoveParticles(const Moves& m, vtkAlgorithm* algorithm, bool
       own.Gather(m.SurfaceGrid, anchor, h + m.Margin);
     }
     near = &own;
+    facing = &m.SortedNormals[3 * s];
     const auto walk = [&](auto&& f)
     {
       for (const auto& pair : m.ThetaPairs[i])

@@ -49,6 +49,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pcc
@@ -126,6 +127,42 @@ struct APSSPoints
   const double* Normals;
   const double* Confidence;
 };
+
+/**
+ * The candidates of `Inner` whose unit normal (Normals + 3 index) faces the way of `Facing` (a
+ * positive dot product), for the fits of a point whose normal is Facing. Within the support of a
+ * thin part (an ear, a fin, a plate thinner than h) lie the points of its other sheet, with
+ * normals the other way; a fit to both sheets puts the surface between them (the ears of the test
+ * bed's eared head came out with a mean error of 0.2 % of D, 2 spacings under their surface).
+ */
+template<typename Candidates>
+struct FacingCandidates
+{
+  Candidates Inner;
+  const double* Normals;
+  const double* Facing;
+
+  template<typename F>
+  void operator()(F&& f) const
+  {
+    this->Inner(
+      [&](std::int64_t k, const double* p)
+      {
+        const double* m = this->Normals + 3 * k;
+        if (m[0] * this->Facing[0] + m[1] * this->Facing[1] + m[2] * this->Facing[2] > 0.0)
+        {
+          f(k, p);
+        }
+      });
+  }
+};
+
+template<typename Candidates>
+FacingCandidates<Candidates> Facing(
+  Candidates candidates, const APSSPoints& points, const double* facing)
+{
+  return FacingCandidates<Candidates>{ std::move(candidates), points.Normals, facing };
+}
 
 /// What a fit found.
 enum class APSSShape

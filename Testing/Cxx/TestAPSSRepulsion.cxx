@@ -30,6 +30,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -664,6 +665,72 @@ TEST(APSSRepulsion, PlaneHoleShrinksInThePlane)
     double m[3];
     normals->GetTuple(i, m);
     EXPECT_NEAR(vtkMath::Dot(m, frame.N), 1.0, 1e-6) << i;
+  }
+}
+
+// A plate thinner than h: two sheets 0.05 apart (h = 0.16) with opposite normals, a hole in the
+// top sheet only. Near the hole the top sheet's particles have more of the bottom sheet's within
+// h than of their own; a fit to both would pull them towards the bottom. The fits read only the
+// points that face the particle's way, so each sheet's particles stay on it exactly (sphere and
+// quadric fits), while the hole shrinks.
+TEST(APSSRepulsion, TheSheetsOfAThinPlateStayApart)
+{
+  constexpr double Thickness = 0.05;
+  for (const bool quadric : { false, true })
+  {
+    PlaneFrame top;
+    std::copy_n(std::array<double, 3>{ 0.0, 0.0, 0.5 * Thickness }.data(), 3, top.Origin);
+    std::copy_n(std::array<double, 3>{ 1.0, 0.0, 0.0 }.data(), 3, top.U);
+    std::copy_n(std::array<double, 3>{ 0.0, 1.0, 0.0 }.data(), 3, top.V);
+    std::copy_n(std::array<double, 3>{ 0.0, 0.0, 1.0 }.data(), 3, top.N);
+    PlaneFrame bottom = top;
+    bottom.Origin[2] = -0.5 * Thickness;
+    std::swap(bottom.U[0], bottom.U[1]);
+    std::swap(bottom.V[0], bottom.V[1]);
+    bottom.N[2] = -1.0;
+    const std::vector<double> topXYZ = PointsOf(PlaneWithHole(top, 0.04, 0.3));
+    const std::vector<double> bottomXYZ = PointsOf(PlaneWithHole(bottom, 0.04, 0.0));
+    std::vector<double> xyz = topXYZ;
+    xyz.insert(xyz.end(), bottomXYZ.begin(), bottomXYZ.end());
+    std::vector<double> normals;
+    for (std::size_t i = 0; i < xyz.size() / 3; ++i)
+    {
+      normals.insert(normals.end(), { 0.0, 0.0, i < topXYZ.size() / 3 ? 1.0 : -1.0 });
+    }
+    vtkSmartPointer<vtkPolyData> plate = Particles(xyz, normals);
+    const PlaneFigures before = MeasurePlane(Particles(topXYZ, {}), top);
+    vtkNew<vtkAPSSRepulsion> repulsion;
+    repulsion->SetInputData(plate);
+    repulsion->SetSupportRadius(0.16);
+    repulsion->SetAverageSpacing(0.04);
+    if (quadric)
+    {
+      repulsion->SetSurfaceFitToQuadric();
+    }
+    repulsion->Update();
+    vtkPolyData* out = repulsion->GetOutput();
+    ASSERT_EQ(out->GetNumberOfPoints(), plate->GetNumberOfPoints());
+    double off = 0.0;
+    vtkIdType onTop = 0;
+    std::vector<double> topAfter;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      out->GetPoint(i, x);
+      const bool isTop = static_cast<std::size_t>(i) < topXYZ.size() / 3;
+      off = std::max(off, std::abs(x[2] - (isTop ? 0.5 : -0.5) * Thickness));
+      if (isTop)
+      {
+        topAfter.insert(topAfter.end(), x, x + 3);
+        ++onTop;
+      }
+    }
+    const PlaneFigures after = MeasurePlane(Particles(topAfter, {}), top);
+    std::printf("thin plate (%s): off its sheet %.2e, top hole radius %.4f -> %.4f\n",
+      quadric ? "quadric" : "sphere", off, before.HoleRadius, after.HoleRadius);
+    EXPECT_EQ(onTop, static_cast<vtkIdType>(topXYZ.size() / 3));
+    EXPECT_LT(off, 1e-6);
+    EXPECT_LT(after.HoleRadius, before.HoleRadius - 0.05);
   }
 }
 
