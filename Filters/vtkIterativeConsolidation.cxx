@@ -40,6 +40,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -226,6 +227,17 @@ vtkSmartPointer<vtkPolyData> NextParticles(
   return next;
 }
 
+// A scan whose points carry their sensor's position (the point array "SensorPosition", as
+// vtkVirtualScanner writes it and as scanners record their stations) tells what the sensors
+// would have seen: a point off the data that faces a sensor within SeenIncidence, with nothing
+// scanned between them, would have been measured, so no surface is there (the curtains under a
+// chair's seat, a web between two ears, the skirt of a free rim, each facing a view that saw
+// past it). Grazing fills (a band between views), undersides and occluded regions (between the
+// legs) are not affected. At most MaximumSensors distinct positions (stations); more (a moving
+// sensor) are not used, with a warning.
+constexpr double SeenIncidence = 60.0; // degrees
+constexpr std::size_t MaximumSensors = 64;
+
 // The scanned points (P after pass 0's outlier removal), for the distance queries of the reach,
 // the confidence and the far projection: hundreds of thousands a consolidation, most from points
 // near the scan, so they search growing balls from a quarter of h (BucketedPoints::
@@ -242,6 +254,37 @@ struct ScannedPoints
         vtkPointCloudUtilities::GetCoordinates(points->GetPoints()), 0.25 * h))
     , Start(0.25 * h)
   {
+    points->GetBounds(this->Box);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Box[2 * c] -= h;
+      this->Box[2 * c + 1] += h;
+    }
+    // The distinct sensor positions (see SeenFromASensor), if the scan has them.
+    vtkDataArray* sensors = points->GetPointData()->GetArray("SensorPosition");
+    if (!sensors || sensors->GetNumberOfComponents() != 3)
+    {
+      return;
+    }
+    std::set<std::array<double, 3>> distinct;
+    for (vtkIdType i = 0; i < sensors->GetNumberOfTuples() && distinct.size() <= MaximumSensors;
+         ++i)
+    {
+      std::array<double, 3> s;
+      sensors->GetTuple(i, s.data());
+      if (std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]))
+      {
+        distinct.insert(s);
+      }
+    }
+    if (distinct.size() <= MaximumSensors)
+    {
+      this->Sensors.assign(distinct.begin(), distinct.end());
+    }
+    else
+    {
+      this->TooManySensors = true;
+    }
   }
   /// The squared distance from x to the nearest scanned point, infinity beyond `radius`.
   double Distance2(const double x[3], double radius) const
@@ -297,7 +340,52 @@ struct ScannedPoints
     return facing;
   }
 
+  /// Whether a sensor would have seen x, a point off the data with unit normal n: one of the
+  /// Sensors faces it within SeenIncidence (x faces it at most that far from head-on) and the
+  /// segment from x to it holds no scanned point within h / 2 from 2 h on, up to where it
+  /// leaves the scan's box (the scan is all there is to occlude it).
+  bool SeenFromASensor(const double x[3], const double n[3], double h) const
+  {
+    const double cosine = std::cos(vtkMath::RadiansFromDegrees(SeenIncidence));
+    for (const std::array<double, 3>& sensor : this->Sensors)
+    {
+      double u[3] = { sensor[0] - x[0], sensor[1] - x[1], sensor[2] - x[2] };
+      const double length = vtkMath::Normalize(u);
+      if (!(length > 0.0) || vtkMath::Dot(u, n) < cosine)
+      {
+        continue;
+      }
+      // Where the ray leaves the box (x is inside it: off the data, but within the reach).
+      double exit = length;
+      for (int c = 0; c < 3; ++c)
+      {
+        if (u[c] > 0.0)
+        {
+          exit = std::min(exit, (this->Box[2 * c + 1] - x[c]) / u[c]);
+        }
+        else if (u[c] < 0.0)
+        {
+          exit = std::min(exit, (this->Box[2 * c] - x[c]) / u[c]);
+        }
+      }
+      bool occluded = false;
+      for (double t = h; !occluded && t < exit; t += 0.5 * h)
+      {
+        const double y[3] = { x[0] + t * u[0], x[1] + t * u[1], x[2] + t * u[2] };
+        occluded = this->Within(y, 0.5 * h);
+      }
+      if (!occluded)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
   std::vector<double> Normals;
+  double Box[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; ///< the scan's bounds grown by h
+  std::vector<std::array<double, 3>> Sensors;
+  bool TooManySensors = false;
 };
 
 // The points of `set` whose flag in `keep` is set, with their point data.
@@ -513,7 +601,8 @@ std::vector<unsigned char> Supported(
           continue;
         }
         supported[i] =
-          pcc::Surrounded(x, n, data.Grid.Near(x, options.Radius), data.Normals.data(), options);
+          pcc::Surrounded(x, n, data.Grid.Near(x, options.Radius), data.Normals.data(), options) &&
+          !scanned.SeenFromASensor(x, n, h);
       }
     });
   return supported;
@@ -902,6 +991,7 @@ int vtkIterativeConsolidation::RequestData(
   this->NumberOfMergedPoints = 0;
   this->NumberOfProjectedParticles = 0;
   this->NonSurfaceFraction = 0.0;
+  this->NumberOfSensors = 0;
 
   // --- Validate, and P^0: the input's points (double) and point data, Inserted, Iteration.
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
@@ -1129,6 +1219,13 @@ int vtkIterativeConsolidation::RequestData(
     {
       inliers = points->GetNumberOfPoints();
       scanned = ScannedPoints(points, h);
+      this->NumberOfSensors = static_cast<int>(scanned.Sensors.size());
+      if (scanned.TooManySensors)
+      {
+        vtkWarningMacro("the scan's SensorPosition array holds more than "
+          << MaximumSensors << " distinct positions (a moving sensor?): it is not used to keep "
+          << "the fills off the surface the sensors saw");
+      }
       scanned.Orient(particles);
       reach = this->ReachFactor * h;
       if (this->NonSurfaceFraction > NonSurfaceWarning)
@@ -1415,4 +1512,5 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
   os << indent << "NumberOfProjectedParticles: " << this->NumberOfProjectedParticles << "\n";
   os << indent << "NonSurfaceFraction: " << this->NonSurfaceFraction << "\n";
+  os << indent << "NumberOfSensors: " << this->NumberOfSensors << "\n";
 }

@@ -36,7 +36,11 @@
  *    scanned surface rather than from the fronts of earlier passes;
  * 5. up-sampling from the Alive particles (vtkInterpolatoryUpsampling, adaptive);
  * 6. merge: every up-sampled point within ReachFactor x h of a scanned point, on the data or
- *    surrounded by it as in step 4, and with no point of
+ *    surrounded by it as in step 4 (and, in both steps, where the input has a point array
+ *    "SensorPosition", double or float [3], the position of the sensor that measured each point
+ *    as vtkVirtualScanner writes it: not where a sensor would have seen it, facing that sensor
+ *    within 60 degrees with no scanned point between them; NumberOfSensors reports the distinct
+ *    positions used, at most 64), and with no point of
  *    P within h/3 (the paper's L_pnt/2 is always smaller: docs/ALGORITHM.md) joins P
  *    (vtkConsolidationSelection, MergeNew; Inserted = 1, Iteration = the pass).
  * It stops when a pass merges nothing or fewer than StopFraction x |particles| points, or after
@@ -234,7 +238,9 @@ public:
    * passes run, the particles and input points removed as outliers, the points merged, the
    * far particles moved onto the wide quadric after the last pass, and the fraction of the
    * first pass's particles that lie on curves or in scattered volumes rather than on a surface
-   * (past 0.2 the run warns: the input looks like no surface there).
+   * (past 0.2 the run warns: the input looks like no surface there), and the number of
+   * distinct sensor positions that kept the fills off what the sensors saw (0: the input has no
+   * usable SensorPosition array).
    */
   vtkGetMacro(ComputedParticleFraction, double);
   vtkGetMacro(ComputedSupportRadius, double);
@@ -246,6 +252,7 @@ public:
   vtkGetMacro(NumberOfMergedPoints, vtkIdType);
   vtkGetMacro(NumberOfProjectedParticles, vtkIdType);
   vtkGetMacro(NonSurfaceFraction, double);
+  vtkGetMacro(NumberOfSensors, int);
   ///@}
 
 protected:
@@ -282,6 +289,7 @@ protected:
   vtkIdType NumberOfMergedPoints = 0;
   vtkIdType NumberOfProjectedParticles = 0;
   double NonSurfaceFraction = 0.0;
+  int NumberOfSensors = 0;
 
 private:
   vtkIterativeConsolidation(const vtkIterativeConsolidation&) = delete;

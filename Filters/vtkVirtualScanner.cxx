@@ -3,6 +3,7 @@
 #include "vtkBoundingBox.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -504,6 +505,10 @@ int vtkVirtualScanner::RequestData(
   vtkNew<vtkIntArray> viewIndex;
   viewIndex->SetName("ViewIndex");
   viewIndex->SetNumberOfValues(total);
+  vtkNew<vtkDoubleArray> sensorPosition;
+  sensorPosition->SetName("SensorPosition");
+  sensorPosition->SetNumberOfComponents(3);
+  sensorPosition->SetNumberOfTuples(total);
   vtkNew<vtkFloatArray> trueNormals;
   trueNormals->SetName("TrueNormals");
   trueNormals->SetNumberOfComponents(3);
@@ -518,6 +523,21 @@ int vtkVirtualScanner::RequestData(
   std::fill_n(isOutlier->GetPointer(0) + numberOfSurface + numberOfBox, numberOfNear, 2);
   std::fill_n(viewIndex->GetPointer(0) + numberOfSurface, numberOfBox + numberOfNear, -1);
   std::fill_n(normalsOut + 3 * numberOfSurface, 3 * (numberOfBox + numberOfNear), 0.0f);
+
+  // The camera of each point's view; a box outlier is given view i mod NumberOfViews, a near
+  // outlier the view of the hit it was made from (a real scanner's outliers come from a sensor
+  // too).
+  double* sensors = sensorPosition->GetPointer(0);
+  const auto sensorOf = [&](vtkIdType i, int view)
+  { std::copy_n(views[view].Position, 3, sensors + 3 * i); };
+  for (vtkIdType i = 0; i < numberOfSurface; ++i)
+  {
+    sensorOf(i, scan.View[i]);
+  }
+  for (vtkIdType i = 0; i < numberOfBox; ++i)
+  {
+    sensorOf(numberOfSurface + i, static_cast<int>(i % this->NumberOfViews));
+  }
 
   const std::uint64_t seed = settings.Seed;
   double lo[3], hi[3];
@@ -547,6 +567,7 @@ int vtkVirtualScanner::RequestData(
       {
         pcc::CounterRandom rng(seed, NearOutlierStream, static_cast<std::uint64_t>(i));
         const std::uint64_t source = rng.Below(static_cast<std::uint64_t>(numberOfSurface));
+        sensorOf(numberOfSurface + numberOfBox + i, scan.View[static_cast<std::size_t>(source)]);
         const double distance = range * rng.Uniform(NearOutlierMinimum, 1.0);
         const double side = rng.Uniform() < 0.5 ? -1.0 : 1.0;
         const double* s = &scan.Surface[3 * source];
@@ -576,6 +597,7 @@ int vtkVirtualScanner::RequestData(
   vtkPointCloudUtilities::GenerateVertexCells(output);
   output->GetPointData()->AddArray(isOutlier);
   output->GetPointData()->AddArray(viewIndex);
+  output->GetPointData()->AddArray(sensorPosition);
   if (this->GenerateTrueNormals)
   {
     output->GetPointData()->AddArray(trueNormals);

@@ -42,7 +42,9 @@
  * are computed in double either way), one vertex cell per point, surface points first (view by
  * view, pixel row by row), then the box outliers, then the near outliers. Point data: "IsOutlier"
  * (unsigned char: 0 surface point, 1 box outlier, 2 near outlier), "ViewIndex" (int: the view that
- * saw the point, -1 for outliers), and with GenerateTrueNormals "TrueNormals" (float[3], the true
+ * saw the point, -1 for outliers), "SensorPosition" (double[3]: the position of the camera that saw
+ * the point; for a box outlier the camera of view i mod NumberOfViews, for a near outlier that of
+ * the hit it was made from), and with GenerateTrueNormals "TrueNormals" (float[3], the true
  * unit outward normal at the hit, (0, 0, 0) for outliers), which is NOT set as the active
  * normals: a raw scan has none. Lengths named "fraction" are fractions of the diagonal
  * of the bounding box of the triangle corners.

@@ -227,6 +227,16 @@
           instead of being made into sheets.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSensors" command="GetNumberOfSensors" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Distinct sensor positions of the input's point array SensorPosition (the position of the
+          sensor that measured each point, as Virtual Scanner writes it) that the last update used:
+          no surface is grown where a sensor would have seen it (facing it within 60 degrees, with
+          nothing scanned between them). 0 when the input has no such array, or more than 64
+          distinct positions.
+        </Documentation>
+      </IntVectorProperty>
 
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>

@@ -710,7 +710,8 @@ int RunCommand(const Arguments& args)
             << consolidation->GetNumberOfProjectedParticles() << "\n"
             << "  particles on no surface (curves, scattered volumes): " << std::fixed
             << std::setprecision(1) << 100.0 * consolidation->GetNonSurfaceFraction() << " %\n"
-            << std::defaultfloat;
+            << std::defaultfloat << "  sensor positions that keep the fills off what they saw: "
+            << consolidation->GetNumberOfSensors() << "\n";
   vtkSmartPointer<vtkPointCloudQuality> quality;
   if (reference)
   {
@@ -734,6 +735,7 @@ int RunCommand(const Arguments& args)
       .Integer("merged_points", consolidation->GetNumberOfMergedPoints())
       .Integer("projected_particles", consolidation->GetNumberOfProjectedParticles())
       .Number("non_surface_fraction", consolidation->GetNonSurfaceFraction())
+      .Integer("sensors", consolidation->GetNumberOfSensors())
       .Number("seconds", seconds);
     if (quality)
     {

@@ -311,6 +311,35 @@ TEST(IterativeConsolidation, ThinFinGrowsNoFlaps)
   EXPECT_LE(q->GetAccuracyMean(), 0.0005);
 }
 
+// Where the scan carries its sensors' positions (SensorPosition, as the scanner writes it), no
+// surface grows where a sensor would have seen it. The eared head from two views at 60k points
+// (h = 0.095, 3.3 times the ears' thickness): the V between the ears faces both views, bounded by
+// the ears' rims and the head, so without the positions the fronts web it over (measured:
+// residue 6.4 %, accuracy mean 0.29 % of D); with them the web goes (residue 0.03 %, accuracy
+// 0.070 %) while the band between the views still fills (completeness 98.5 %).
+TEST(IterativeConsolidation, WhatTheSensorsSawStaysEmpty)
+{
+  const Scan scan = MakeScan("earedhead", 60000, 0.02);
+  ASSERT_NE(scan.Points->GetPointData()->GetArray("SensorPosition"), nullptr);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  const auto seen = RunAndEvaluate(consolidation, scan);
+  Print("sensors  ", seen);
+  EXPECT_EQ(consolidation->GetNumberOfSensors(), 2);
+  EXPECT_LE(seen->GetOutlierResidue(), 0.001);
+  EXPECT_LE(seen->GetAccuracyMean(), 0.001);
+  EXPECT_GE(seen->GetCompleteness(1), 0.97);
+
+  vtkNew<vtkPolyData> blind;
+  blind->DeepCopy(scan.Points);
+  blind->GetPointData()->RemoveArray("SensorPosition");
+  consolidation->SetInputData(blind);
+  const auto unseen = RunAndEvaluate(consolidation, scan);
+  Print("no sensor", unseen);
+  EXPECT_EQ(consolidation->GetNumberOfSensors(), 0);
+  EXPECT_GT(unseen->GetOutlierResidue(), 10.0 * std::max(seen->GetOutlierResidue(), 0.0001));
+}
+
 // A scanned sheet whose data simply end (a true border): its particles stay on the data, since
 // past the border the data lie on one side only (SurroundEmptyAngle), with the reach and
 // without it. Measured (seed 4): the consolidated output reaches 0.23 h past the border with and

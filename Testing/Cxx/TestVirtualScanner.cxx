@@ -563,6 +563,59 @@ TEST(VirtualScanner, UpAxisAndElevationPlaceTheCameras)
   }
 }
 
+// Every point carries the position of the camera that saw it (SensorPosition): the camera of its
+// view by the documented convention, which it faces within MaximumIncidenceAngle; box outlier i
+// the camera of view i mod NumberOfViews, a near outlier one of the cameras.
+TEST(VirtualScanner, EachPointCarriesItsSensorPosition)
+{
+  auto sphere = UnitSphere();
+  constexpr int Views = 3;
+  vtkNew<vtkVirtualScanner> scanner;
+  scanner->SetInputData(sphere);
+  scanner->SetNumberOfViews(Views);
+  scanner->SetTargetNumberOfPoints(20000);
+  scanner->SetOutlierFraction(0.02);
+  scanner->SetNearOutlierFraction(0.02);
+  scanner->Update();
+  vtkPolyData* out = scanner->GetOutput();
+  const Cloud cloud = Read(out);
+  vtkDataArray* sensors = out->GetPointData()->GetArray("SensorPosition");
+  ASSERT_NE(sensors, nullptr);
+  ASSERT_EQ(sensors->GetNumberOfComponents(), 3);
+  ASSERT_EQ(sensors->GetNumberOfTuples(), out->GetNumberOfPoints());
+  std::vector<Vec> cameras;
+  for (int v = 0; v < Views; ++v)
+  {
+    cameras.push_back(CameraPosition(sphere->GetBounds(), scanner->GetCameraDistance(), v, Views));
+  }
+  const auto same = [](const Vec& a, const Vec& b) {
+    return Norm({ a[0] - b[0], a[1] - b[1], a[2] - b[2] }) < 1e-9;
+  };
+  const double cosine = std::cos(scanner->GetMaximumIncidenceAngle() * M_PI / 180.0);
+  vtkIdType box = 0;
+  for (std::size_t i = 0; i < cloud.Points.size(); ++i)
+  {
+    Vec s;
+    sensors->GetTuple(static_cast<vtkIdType>(i), s.data());
+    if (cloud.Kinds[i] == 0)
+    {
+      ASSERT_TRUE(same(s, cameras[cloud.Views[i]])) << i;
+      const Vec& p = cloud.Points[i];
+      const Vec towards = { s[0] - p[0], s[1] - p[1], s[2] - p[2] };
+      EXPECT_GE(Dot(cloud.Normals[i], towards) / Norm(towards), cosine - 1e-6) << i;
+    }
+    else if (cloud.Kinds[i] == 1)
+    {
+      EXPECT_TRUE(same(s, cameras[box++ % Views])) << i;
+    }
+    else
+    {
+      EXPECT_TRUE(same(s, cameras[0]) || same(s, cameras[1]) || same(s, cameras[2])) << i;
+    }
+  }
+  EXPECT_GT(box, 0);
+}
+
 TEST(VirtualScanner, PolygonsAreTriangulated)
 {
   // A cube [-0.5, 0.5]^3 made of six outward quads: scanned points lie on its faces.
