@@ -340,6 +340,41 @@ TEST(IterativeConsolidation, WhatTheSensorsSawStaysEmpty)
   EXPECT_GT(unseen->GetOutlierResidue(), 10.0 * std::max(seen->GetOutlierResidue(), 0.0001));
 }
 
+// More distinct sensor positions than MaximumSensors (a moving sensor, or an array that is no
+// such thing) are not used, with a warning; positions that are not finite do not count.
+TEST(IterativeConsolidation, SensorPositionsThatAreNoStationsAreNotUsed)
+{
+  const Scan scan = MakeScan("sphere", 20000, 0.0);
+  vtkNew<vtkPolyData> moving;
+  moving->DeepCopy(scan.Points);
+  vtkDataArray* sensors = moving->GetPointData()->GetArray("SensorPosition");
+  ASSERT_NE(sensors, nullptr);
+  for (vtkIdType i = 0; i < sensors->GetNumberOfTuples(); ++i)
+  {
+    sensors->SetComponent(i, 2, sensors->GetComponent(i, 2) + 1e-3 * static_cast<double>(i));
+  }
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(moving);
+  ErrorCounter warnings(consolidation, vtkCommand::WarningEvent);
+  consolidation->Update();
+  EXPECT_EQ(warnings.Count, 1);
+  EXPECT_EQ(consolidation->GetNumberOfSensors(), 0);
+  EXPECT_GT(consolidation->GetOutput()->GetNumberOfPoints(), 0);
+
+  vtkNew<vtkPolyData> broken;
+  broken->DeepCopy(scan.Points);
+  sensors = broken->GetPointData()->GetArray("SensorPosition");
+  for (vtkIdType i = 0; i < sensors->GetNumberOfTuples(); i += 2)
+  {
+    sensors->SetComponent(i, 0, std::numeric_limits<double>::quiet_NaN());
+  }
+  consolidation->SetInputData(broken);
+  ErrorCounter none(consolidation, vtkCommand::WarningEvent);
+  consolidation->Update();
+  EXPECT_EQ(none.Count, 0);
+  EXPECT_EQ(consolidation->GetNumberOfSensors(), 2);
+}
+
 // A scanned sheet whose data simply end (a true border): its particles stay on the data, since
 // past the border the data lie on one side only (SurroundEmptyAngle), with the reach and
 // without it. Measured (seed 4): the consolidated output reaches 0.23 h past the border with and
