@@ -342,8 +342,9 @@ struct ScannedPoints
 
   /// Whether a sensor would have seen x, a point off the data with unit normal n: one of the
   /// Sensors faces it within SeenIncidence (x faces it at most that far from head-on) and the
-  /// segment from x to it holds no scanned point within h / 2 from 2 h on, up to where it
-  /// leaves the scan's box (the scan is all there is to occlude it).
+  /// segment from x to it holds no scanned point within h / 2 from h on (where a ray 60 degrees
+  /// off the normal has risen h / 2 above the tangent plane, clear of the rims beside x), up to
+  /// where it leaves the scan's box (the scan is all there is to occlude it).
   bool SeenFromASensor(const double x[3], const double n[3], double h) const
   {
     const double cosine = std::cos(vtkMath::RadiansFromDegrees(SeenIncidence));
@@ -543,8 +544,9 @@ DataParticles MakeDataParticles(vtkPolyData* particles, const ScannedPoints& sca
 }
 
 // For each point of `set`: 1 where it lies within `reach` of the scan (no bound where `reach` is
-// 0) and is on the data or surrounded by the data particles (see SupportDistance), else 0. A
-// point without a normal counts as on the data.
+// 0) and is on the data, or surrounded by the data particles (see SupportDistance) where no
+// sensor would have seen it (see SeenIncidence), else 0. A point without a normal counts as on
+// the data.
 std::vector<unsigned char> Supported(
   vtkPolyData* set, const ScannedPoints& scanned, const DataParticles& data, double h, double reach)
 {
