@@ -12,7 +12,9 @@
  * is a plane it moves along the tangent in the plane. With SurfaceFit QUADRIC_FIT the sphere is
  * replaced, wherever the surface has two clearly different curvatures, by a height quadric fitted
  * to the particles' positions and normals (Kernels/APSS.h, APSSQuadricFit), which keeps both
- * curvatures of a thin tube. Particles on the border of a hole
+ * curvatures of a thin tube. Every fit of a particle reads only the particles whose normals face
+ * its way (pcc::FacingCandidates): within h of a part thinner than h lies its other sheet, which
+ * is not its surface. Particles on the border of a hole
  * have neighbours on one side only, so the repulsion carries them into the hole along the
  * extrapolated surface; interior particles are pushed about equally from all sides and barely move.
  *

@@ -347,7 +347,7 @@ struct ScannedPoints
   /// where it leaves the scan's box (the scan is all there is to occlude it).
   bool SeenFromASensor(const double x[3], const double n[3], double h) const
   {
-    const double cosine = std::cos(vtkMath::RadiansFromDegrees(SeenIncidence));
+    static const double cosine = std::cos(vtkMath::RadiansFromDegrees(SeenIncidence));
     for (const std::array<double, 3>& sensor : this->Sensors)
     {
       double u[3] = { sensor[0] - x[0], sensor[1] - x[1], sensor[2] - x[2] };

@@ -5,7 +5,8 @@
         The repulsion operator of Liu, Chan and Wang (2012), Section IV-C: every particle is pushed
         by the repulsion term of WLOP, keeps its tangential part and turns by it about the centre of
         the algebraic sphere fitted at it, then is projected back onto the algebraic point set surface
-        (APSS) of the incoming particles. Particles on the border of a hole have neighbours on one side
+        (APSS) of the incoming particles, fitted to the particles whose normals face its way (the
+        other sheet of a part thinner than h is not its surface). Particles on the border of a hole have neighbours on one side
         only and move into the hole along the extrapolated surface; interior ones barely move.
         Input: particles with consistently oriented unit normals (e.g. from Oriented Normal
         Estimation), optionally Alive (0 = keep), Frozen (nonzero = keep) and Confidence (in (0, 1]:

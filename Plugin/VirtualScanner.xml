@@ -6,7 +6,9 @@
         up axis (z by default) with real occlusion (each point is the first hit of a ray, so cavities and the gap
         between legs are missed), sparse or missing grazing surfaces, Gaussian depth noise,
         uniform and near-surface outliers. Output arrays: IsOutlier (0 surface, 1 uniform,
-        2 near), ViewIndex, and optionally TrueNormals. Deterministic for a seed.
+        2 near), ViewIndex, SensorPosition (the position of the camera that saw the point; Iterative
+        Consolidation grows no surface where a camera would have seen it), and optionally
+        TrueNormals. Deterministic for a seed.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

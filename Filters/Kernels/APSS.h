@@ -133,7 +133,7 @@ struct APSSPoints
  * positive dot product), for the fits of a point whose normal is Facing. Within the support of a
  * thin part (an ear, a fin, a plate thinner than h) lie the points of its other sheet, with
  * normals the other way; a fit to both sheets puts the surface between them (the ears of the test
- * bed's eared head came out with a mean error of 0.2 % of D, 2 spacings under their surface).
+ * bed's eared head came out 0.1-0.3 % of D under their surface).
  */
 template<typename Candidates>
 struct FacingCandidates
