@@ -610,6 +610,127 @@ std::vector<unsigned char> Supported(
   return supported;
 }
 
+// Fronts that cannot close (OnlyClosingFills). After the last pass a particle off the data (no
+// scanned point within SupportDistance x h) is on a front when the particles within FrontRadius x
+// h around it (near its tangent plane and facing its way, as in Supported) leave an empty arc
+// wider than FrontArc (Kernels/Surround.h); the front faces the middle of that arc. It can close
+// when a particle on the data, facing its way, lies ahead of it within the widest gap the reach
+// closes (2 x ReachFactor x h) and within FrontCone of that direction. A front that cannot close
+// is growth into a hole too wide to fill: past a rounded edge onto a face that no view saw (a
+// mug's base, a chair seat's underside, a box on the floor) it continues the edge's curve and
+// lands 1-3 % of D off the face. Such fronts are taken back row by row until none is left (at
+// most PeelRounds rows); a hole's fill whose fronts met, and a band narrower than the reach,
+// keep theirs. The partial fills of bands wider than the reach go too, and they are mostly right
+// (the trefoil test's completeness 97.0 -> 92.7 %, docs/JOURNAL.md): hence an option, off by
+// default.
+constexpr double FrontRadius = 1.0;
+constexpr double FrontArc = 150.0; // degrees
+constexpr double FrontCone = 45.0; // degrees
+constexpr int PeelRounds = 16;
+
+// Per particle of `particles`: 0 where it lies on a row of a front that cannot close (see
+// FrontRadius), else 1.
+std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoints& scanned,
+  const DataParticles& data, double h, double reach)
+{
+  vtkDataArray* normals = NormalsOf(particles);
+  const vtkIdType n = particles->GetNumberOfPoints();
+  std::vector<unsigned char> alive(static_cast<std::size_t>(n), 1);
+  if (!normals || reach <= 0.0)
+  {
+    return alive;
+  }
+  const std::vector<unsigned char> frozen =
+    vtkPointCloudUtilities::GetFlags(particles->GetPointData()->GetArray("Frozen"), n, 0);
+  std::vector<double> unit(3 * static_cast<std::size_t>(n));
+  std::vector<unsigned char> off(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double* m = &unit[3 * i];
+    normals->GetTuple(i, m);
+    const double length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    double x[3];
+    particles->GetPoint(i, x);
+    off[i] = length > 0.0 && !frozen[i] && !scanned.Within(x, SupportDistance * h);
+    for (int c = 0; c < 3 && length > 0.0; ++c)
+    {
+      m[c] /= length;
+    }
+  }
+  pcc::SurroundOptions options;
+  options.Radius = FrontRadius * h;
+  options.MaxElevationTan = std::tan(vtkMath::RadiansFromDegrees(SurroundElevation));
+  options.MinNormalDot = std::cos(vtkMath::RadiansFromDegrees(SurroundNormalAngle));
+  const double arc = vtkMath::RadiansFromDegrees(FrontArc);
+  const double cone = std::cos(vtkMath::RadiansFromDegrees(FrontCone));
+  const double ahead = 2.0 * reach;
+  for (int row = 0; row < PeelRounds; ++row)
+  {
+    // The living particles in a grid, with their unit normals in its order.
+    std::vector<vtkIdType> ids;
+    std::vector<double> xyz;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (alive[i])
+      {
+        ids.push_back(i);
+        double x[3];
+        particles->GetPoint(i, x);
+        xyz.insert(xyz.end(), x, x + 3);
+      }
+    }
+    const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, options.Radius);
+    std::vector<double> gridNormals(3 * grid.Ids.size());
+    for (std::size_t g = 0; g < grid.Ids.size(); ++g)
+    {
+      std::copy_n(&unit[3 * ids[grid.Ids[g]]], 3, &gridNormals[3 * g]);
+    }
+    std::vector<unsigned char> peel(static_cast<std::size_t>(n), 0);
+    vtkPointCloudUtilities::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        double x[3];
+        double middle[3];
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          if (!alive[i] || !off[i])
+          {
+            continue;
+          }
+          particles->GetPoint(i, x);
+          const double* m = &unit[3 * i];
+          if (pcc::WidestEmptyArc(
+                x, m, grid.Near(x, options.Radius), gridNormals.data(), options, middle) <= arc)
+          {
+            continue;
+          }
+          bool closes = false;
+          const double ahead2 = ahead * ahead;
+          data.Grid.Near(x, ahead)(
+            [&](std::int64_t s, const double* p)
+            {
+              const double d[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+              const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+              const double* q = &data.Normals[3 * s];
+              closes = closes ||
+                (r2 <= ahead2 && r2 > 0.0 && q[0] * m[0] + q[1] * m[1] + q[2] * m[2] > 0.0 &&
+                  vtkMath::Dot(d, middle) >= cone * std::sqrt(r2));
+            });
+          peel[i] = !closes;
+        }
+      });
+    if (std::find(peel.begin(), peel.end(), 1) == peel.end())
+    {
+      break;
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      alive[i] = alive[i] && !peel[i];
+    }
+  }
+  return alive;
+}
+
 // Input that is no surface at the scale h: a particle lies on a curve (or a strand thinner than
 // h) when its NonSurfaceNeighbors nearest particles spread along one direction only (PCA,
 // lambda_1 < CurveRatio lambda_2: a disc of neighbours gives about 1, a line of them the square
@@ -992,6 +1113,7 @@ int vtkIterativeConsolidation::RequestData(
   this->NumberOfOutlierPoints = 0;
   this->NumberOfMergedPoints = 0;
   this->NumberOfProjectedParticles = 0;
+  this->NumberOfOpenFrontParticles = 0;
   this->NonSurfaceFraction = 0.0;
   this->NumberOfSensors = 0;
 
@@ -1385,6 +1507,32 @@ int vtkIterativeConsolidation::RequestData(
     }
     this->NumberOfProjectedParticles =
       ProjectFarPoints(particles, false, surface, scanned, h, reach);
+    if (this->OnlyClosingFills)
+    {
+      const std::vector<unsigned char> keep =
+        ClosingFills(particles, scanned, MakeDataParticles(particles, scanned, h), h, reach);
+      this->NumberOfOpenFrontParticles = std::count(keep.begin(), keep.end(), 0);
+      if (this->NumberOfOpenFrontParticles > 0)
+      {
+        if (this->OutputMode == AUGMENTED)
+        {
+          // The inserted points go with their nearest particle.
+          const vtkSmartPointer<vtkStaticPointLocator> locator =
+            vtkPointCloudUtilities::NewLocator(particles);
+          const std::vector<unsigned char> inserted = vtkPointCloudUtilities::GetFlags(
+            points->GetPointData()->GetArray("Inserted"), points->GetNumberOfPoints(), 0);
+          std::vector<unsigned char> keepPoints(inserted.size(), 1);
+          for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+          {
+            keepPoints[i] = !inserted[i] || keep[locator->FindClosestPoint(points->GetPoint(i))];
+          }
+          points = Extract(points, keepPoints);
+          vtkPointCloudUtilities::GenerateVertexCells(points);
+        }
+        particles = Extract(particles, keep);
+        vtkPointCloudUtilities::GenerateVertexCells(particles);
+      }
+    }
     if (this->CheckAbort())
     {
       return 1;
@@ -1498,6 +1646,7 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EnableRepulsion: " << (this->EnableRepulsion ? "On" : "Off") << "\n";
   os << indent << "WakeFactor: " << this->WakeFactor << "\n";
   os << indent << "ReachFactor: " << this->ReachFactor << "\n";
+  os << indent << "OnlyClosingFills: " << this->OnlyClosingFills << "\n";
   os << indent << "TargetSpacing: " << this->TargetSpacing << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "StopFraction: " << this->StopFraction << "\n";
@@ -1513,6 +1662,7 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfOutlierPoints: " << this->NumberOfOutlierPoints << "\n";
   os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
   os << indent << "NumberOfProjectedParticles: " << this->NumberOfProjectedParticles << "\n";
+  os << indent << "NumberOfOpenFrontParticles: " << this->NumberOfOpenFrontParticles << "\n";
   os << indent << "NonSurfaceFraction: " << this->NonSurfaceFraction << "\n";
   os << indent << "NumberOfSensors: " << this->NumberOfSensors << "\n";
 }

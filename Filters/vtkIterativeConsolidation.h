@@ -194,6 +194,22 @@ public:
 
   ///@{
   /**
+   * Keep only the fills that can close: after the last pass, every front of a fill that cannot
+   * meet the data across its hole within the reach (2 x ReachFactor x h) is taken back to the
+   * data, row by row (docs/ALGORITHM.md, "Fronts that cannot close"). Off (the default), such
+   * fronts stay: a band a little wider than the reach keeps the part the loop filled, and the
+   * fill past a rounded edge onto a face that no view saw (a mug's base, the underside of a chair
+   * seat, boxes on a floor) lands 1-3 % of the diagonal off that face. On, those go, and so do
+   * partial fills: the choice between completeness and no surface that the data do not bound.
+   * In Augmented mode the inserted points whose nearest particle was taken back go too.
+   */
+  vtkSetMacro(OnlyClosingFills, vtkTypeBool);
+  vtkGetMacro(OnlyClosingFills, vtkTypeBool);
+  vtkBooleanMacro(OnlyClosingFills, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Spacing of the consolidated output (world units); 0 = automatic: the particles' mean
    * nearest-neighbour spacing x sqrt(particles / cleaned input points), the spacing at which the
    * particles' surface holds as many points as the cleaned input (the refinement goes in steps of
@@ -240,7 +256,8 @@ public:
    * first pass's particles that lie on curves or in scattered volumes rather than on a surface
    * (past 0.2 the run warns: the input looks like no surface there), and the number of
    * distinct sensor positions that kept the fills off what the sensors saw (0: the input has no
-   * usable SensorPosition array).
+   * usable SensorPosition array), and the particles taken back from fronts that cannot close
+   * (OnlyClosingFills; 0 when it is off).
    */
   vtkGetMacro(ComputedParticleFraction, double);
   vtkGetMacro(ComputedSupportRadius, double);
@@ -253,6 +270,7 @@ public:
   vtkGetMacro(NumberOfProjectedParticles, vtkIdType);
   vtkGetMacro(NonSurfaceFraction, double);
   vtkGetMacro(NumberOfSensors, int);
+  vtkGetMacro(NumberOfOpenFrontParticles, vtkIdType);
   ///@}
 
 protected:
@@ -273,6 +291,7 @@ protected:
   vtkTypeBool EnableRepulsion = true;
   double WakeFactor = 2.0;
   double ReachFactor = 1.5;
+  vtkTypeBool OnlyClosingFills = false;
   double TargetSpacing = 0.0;
   int MaximumNumberOfIterations = 10;
   double StopFraction = 0.005;
@@ -290,6 +309,7 @@ protected:
   vtkIdType NumberOfProjectedParticles = 0;
   double NonSurfaceFraction = 0.0;
   int NumberOfSensors = 0;
+  vtkIdType NumberOfOpenFrontParticles = 0;
 
 private:
   vtkIterativeConsolidation(const vtkIterativeConsolidation&) = delete;

@@ -181,6 +181,21 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="OnlyClosingFills" command="SetOnlyClosingFills" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep only the fills that can close. After the last pass, every front of a fill that
+          cannot meet the data across its hole within the reach (twice Reach Factor x h) is taken
+          back to the data. Off, such fronts stay: a band a little wider than the reach keeps
+          what the passes filled of it, and the fill past a rounded edge onto a face that no view
+          saw (a mug's base, the underside of a chair seat, boxes on a floor) lands 1-3 % of the
+          diagonal off that face. On, those go, and so do the partial fills.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="EnableRepulsion" value="1"/>
+        </Hints>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="ComputedParticleFraction" command="GetComputedParticleFraction" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The particle fraction the last update used.</Documentation>
@@ -238,6 +253,14 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IdTypeVectorProperty name="NumberOfOpenFrontParticles" command="GetNumberOfOpenFrontParticles" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>
+          Particles the last update took back from the fronts of fills that cannot close (with Only
+          Closing Fills; 0 without it).
+        </Documentation>
+      </IdTypeVectorProperty>
+
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>
         <Property name="TargetSpacing"/>
@@ -245,6 +268,7 @@
       <PropertyGroup label="Stages">
         <Property name="EnableOutlierRemoval"/>
         <Property name="EnableRepulsion"/>
+        <Property name="OnlyClosingFills"/>
         <Property name="MaximumNumberOfIterations"/>
       </PropertyGroup>
       <PropertyGroup label="Frozen points">

@@ -150,6 +150,8 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
                      in the pass before (default 2; 0: only the particles drawn from them)
   --reach F          particles and merged points stay within F x h of a scanned point: fills
                      holes up to about 2 F h wide (default 1.5; 0: no bound)
+  --only-closing-fills  take back the fills that cannot close within the reach (no surface
+                     past rounded edges onto faces no view saw, nor partial fills)
   --frozen NAME      input array whose nonzero points never move (thin features)
   --no-outliers      skip the outlier removal
   --no-repulsion     skip the repulsion (no hole filling: the paper's Fig. 2 top row)
@@ -674,6 +676,7 @@ int RunCommand(const Arguments& args)
   }
   consolidation->SetEnableOutlierRemoval(!args.Flag("no-outliers"));
   consolidation->SetEnableRepulsion(!args.Flag("no-repulsion"));
+  consolidation->SetOnlyClosingFills(args.Flag("only-closing-fills"));
   consolidation->SetRandomSeed(static_cast<int>(args.Integer("seed", 1, 0, 2147483647)));
   Progress::Attach(consolidation, "consolidate");
   const Stopwatch clock;
@@ -712,6 +715,11 @@ int RunCommand(const Arguments& args)
             << std::setprecision(1) << 100.0 * consolidation->GetNonSurfaceFraction() << " %\n"
             << std::defaultfloat << "  sensor positions that keep the fills off what they saw: "
             << consolidation->GetNumberOfSensors() << "\n";
+  if (consolidation->GetOnlyClosingFills())
+  {
+    std::cout << "  particles taken back from fills that cannot close: "
+              << consolidation->GetNumberOfOpenFrontParticles() << "\n";
+  }
   vtkSmartPointer<vtkPointCloudQuality> quality;
   if (reference)
   {
@@ -736,6 +744,7 @@ int RunCommand(const Arguments& args)
       .Integer("projected_particles", consolidation->GetNumberOfProjectedParticles())
       .Number("non_surface_fraction", consolidation->GetNonSurfaceFraction())
       .Integer("sensors", consolidation->GetNumberOfSensors())
+      .Integer("open_front_particles", consolidation->GetNumberOfOpenFrontParticles())
       .Number("seconds", seconds);
     if (quality)
     {
@@ -885,7 +894,7 @@ int main(int argc, char** argv)
         { "output", "reference", "mode", "spacing", "fraction", "mu", "radius", "wlop-iterations",
           "repulsion-iterations", "passes", "stop", "wake", "reach", "frozen", "seed",
           "particles-out", "samples" },
-        { "no-outliers", "no-repulsion" }, RunUsage } },
+        { "no-outliers", "no-repulsion", "only-closing-fills" }, RunUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };
 #if defined(__GLIBC__)

@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace pcc
 {
@@ -39,13 +40,15 @@ struct SurroundOptions
 constexpr int SurroundSectors = 72;
 
 /**
- * Whether the data around x surround it (see above). `near(f)` calls f(index, xyz pointer) for
- * every candidate data point (a superset of those within Radius, as
- * BucketedPoints::Candidates does), and normals[3 * index] is the unit normal of that candidate.
+ * The widest empty arc of directions around x (see above), in radians, and in `middle` the unit
+ * direction on the tangent plane through its middle (zero when every direction is empty).
+ * `near(f)` calls f(index, xyz pointer) for every candidate data point (a superset of those
+ * within Radius, as BucketedPoints::Candidates does), and normals[3 * index] is the unit normal
+ * of that candidate.
  */
 template<class Near>
-bool Surrounded(const double x[3], const double n[3], Near&& near, const double* normals,
-  const SurroundOptions& options)
+double WidestEmptyArc(const double x[3], const double n[3], Near&& near, const double* normals,
+  const SurroundOptions& options, double middle[3])
 {
   constexpr double Pi = 3.14159265358979323846;
   const Eigen::Vector3d normal(n[0], n[1], n[2]);
@@ -79,17 +82,39 @@ bool Surrounded(const double x[3], const double n[3], Near&& near, const double*
       const int sector = std::min(static_cast<int>(turn * SurroundSectors), SurroundSectors - 1);
       hit[sector] = true;
     });
-  // The longest circular run of empty sectors.
+  // The longest circular run of empty sectors, and where it ends.
   int longest = 0;
+  int end = 0;
   int run = 0;
   for (int s = 0; s < 2 * SurroundSectors && longest < SurroundSectors; ++s)
   {
     run = hit[s % SurroundSectors] ? 0 : run + 1;
-    longest = std::max(longest, run);
+    if (run > longest)
+    {
+      longest = run;
+      end = s;
+    }
   }
-  return longest * (2.0 * Pi / SurroundSectors) <= options.MaxEmptyAngle;
+  const double sector = 2.0 * Pi / SurroundSectors;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  if (longest < SurroundSectors)
+  {
+    // Sector k covers the angles from k x sector - Pi on; the run covers end - longest + 1 to end.
+    const double angle = (end + 1 - 0.5 * longest) * sector - Pi;
+    direction = std::cos(angle) * u + std::sin(angle) * v;
+  }
+  std::copy_n(direction.data(), 3, middle);
+  return longest * sector;
 }
 
+/// Whether the data around x surround it (see above and WidestEmptyArc).
+template<class Near>
+bool Surrounded(const double x[3], const double n[3], Near&& near, const double* normals,
+  const SurroundOptions& options)
+{
+  double middle[3];
+  return WidestEmptyArc(x, n, std::forward<Near>(near), normals, options, middle) <=
+    options.MaxEmptyAngle;
+}
 } // namespace pcc
-
 #endif

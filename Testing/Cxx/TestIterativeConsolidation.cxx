@@ -340,6 +340,43 @@ TEST(IterativeConsolidation, WhatTheSensorsSawStaysEmpty)
   EXPECT_GT(unseen->GetOutlierResidue(), 10.0 * std::max(seen->GetOutlierResidue(), 0.0001));
 }
 
+// The fill past a rounded edge onto a face that no view saw (the mug's base and the top of its
+// rim, from two level views) continues the edge's curve and lands off the face; with
+// OnlyClosingFills those fronts, which cannot close within the reach, are taken back. Measured
+// on this scan: residue 0.49 -> 0.12 % (what is left lies in the notch between the handle and
+// the wall), accuracy mean 0.053 -> 0.034 % of D. A fill whose fronts met (the two legs' inner
+// sides and crotch, from the same views) keeps all of it: hole fill 100 %.
+TEST(IterativeConsolidation, OnlyClosingFillsTakeBackTheFrontsThatCannotClose)
+{
+  const Scan mug = MakeScan("mug", 200000, 0.02);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(mug.Points);
+  consolidation->OnlyClosingFillsOn();
+  const auto closing = RunAndEvaluate(consolidation, mug);
+  Print("mug      ", closing);
+  EXPECT_GT(consolidation->GetNumberOfOpenFrontParticles(), 0);
+  EXPECT_LE(closing->GetOutlierResidue(), 0.0025);
+  EXPECT_LE(closing->GetAccuracyMean(), 0.00045);
+
+  // Augmented: the inserted points of those fronts go with their particles (measured: 266 of
+  // them, residue 0.072 -> 0.056 %).
+  consolidation->SetOutputModeToAugmented();
+  consolidation->OnlyClosingFillsOff();
+  const auto augmented = RunAndEvaluate(consolidation, mug);
+  consolidation->OnlyClosingFillsOn();
+  const auto augmentedClosing = RunAndEvaluate(consolidation, mug);
+  EXPECT_LT(augmentedClosing->GetNumberOfPoints() + 100, augmented->GetNumberOfPoints());
+  EXPECT_LT(augmentedClosing->GetOutlierResidue(), augmented->GetOutlierResidue());
+  consolidation->SetOutputModeToConsolidated();
+
+  const Scan legs = MakeScan("twolegs", 60000, 0.02);
+  consolidation->SetInputData(legs.Points);
+  const auto closed = RunAndEvaluate(consolidation, legs);
+  Print("two legs ", closed);
+  EXPECT_GE(closed->GetHoleFill(), 0.95);
+  EXPECT_GE(closed->GetCompleteness(1), 0.99);
+}
+
 // More distinct sensor positions than MaximumSensors (a moving sensor, or an array that is no
 // such thing) are not used, with a warning; positions that are not finite do not count.
 TEST(IterativeConsolidation, SensorPositionsThatAreNoStationsAreNotUsed)
@@ -583,14 +620,17 @@ TEST(IterativeConsolidation, SameOutputForOneAndTwoThreads)
 {
   const Scan scan = MakeScan("torus", 10000, 0.01);
   vtkIdType projected = 0;
-  auto run = [&](int threads)
+  vtkIdType openFront = 0;
+  auto run = [&](int threads, bool closing)
   {
     vtkPointCloudUtilities::ConfigureThreads(threads);
     vtkNew<vtkIterativeConsolidation> consolidation;
     consolidation->SetInputData(scan.Points);
     consolidation->SetMaximumNumberOfIterations(2);
+    consolidation->SetOnlyClosingFills(closing);
     consolidation->Update();
     projected = consolidation->GetNumberOfProjectedParticles();
+    openFront = consolidation->GetNumberOfOpenFrontParticles();
     std::vector<double> xyz;
     vtkPolyData* out = consolidation->GetOutput();
     for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
@@ -601,13 +641,18 @@ TEST(IterativeConsolidation, SameOutputForOneAndTwoThreads)
     }
     return xyz;
   };
-  const auto one = run(1);
-  const auto two = run(2);
+  for (const bool closing : { false, true })
+  {
+    const auto one = run(1, closing);
+    const auto two = run(2, closing);
+    ASSERT_FALSE(one.empty());
+    EXPECT_EQ(one, two) << closing;
+    // The far particles' projection and, with OnlyClosingFills, the fronts taken back run on
+    // this scan too, so they are covered.
+    EXPECT_GT(projected, 0);
+    EXPECT_EQ(openFront > 0, closing);
+  }
   vtkPointCloudUtilities::ConfigureThreads(0);
-  ASSERT_FALSE(one.empty());
-  EXPECT_EQ(one, two);
-  // The far particles' projection runs on this scan too, so it is covered.
-  EXPECT_GT(projected, 0);
 }
 
 TEST(IterativeConsolidation, BadInputGivesErrorAndEmptyOutput)

@@ -1,5 +1,6 @@
-// pcc::Surrounded (Kernels/Surround.h) on point sets whose answer is known: a hole's centre, a
-// point past a straight rim, the other sheet of a thin part, data off the plane.
+// pcc::Surrounded and pcc::WidestEmptyArc (Kernels/Surround.h) on point sets whose answer is
+// known: a hole's centre, a point past a straight rim, the other sheet of a thin part, data off
+// the plane, the direction a front faces.
 #include "Kernels/Surround.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +34,18 @@ struct Cloud
       }
     };
     return pcc::Surrounded(x, n, near, this->Normals.data(), options);
+  }
+  double WidestEmptyArc(const double x[3], const double n[3], const pcc::SurroundOptions& options,
+    double middle[3]) const
+  {
+    const auto near = [this](auto&& f)
+    {
+      for (std::size_t i = 0; i < this->Points.size() / 3; ++i)
+      {
+        f(static_cast<std::int64_t>(i), &this->Points[3 * i]);
+      }
+    };
+    return pcc::WidestEmptyArc(x, n, near, this->Normals.data(), options, middle);
   }
 };
 
@@ -124,4 +137,36 @@ TEST(Surround, DataFarOffThePlaneDoNotCount)
   pcc::SurroundOptions steep = Options();
   steep.MaxElevationTan = 2.0;
   EXPECT_TRUE(steps.Surrounds(middle, Up, steep));
+}
+
+TEST(Surround, TheWidestEmptyArcFacesAwayFromTheData)
+{
+  constexpr double Degree = 3.14159265358979323846 / 180.0;
+  // Data on the side x < 0 of a point 0.1 past their rim (x = 0 is empty): the empty arc is
+  // 2 (90 + asin(0.05)) = 186 degrees wide within the radius (counted in whole sectors of 5
+  // degrees, at most 10 less), and it faces +x, for any rotation of the rim.
+  for (const double turn : { 0.0, 30.0, 135.0, 250.0 })
+  {
+    const double c = std::cos(turn * Degree);
+    const double s = std::sin(turn * Degree);
+    Cloud half;
+    AddGrid(half, 0.0, 1.0, [&](double x, double y) { return c * x + s * y < -0.1; });
+    const double past[3] = { 0.0, 0.0, 0.0 };
+    double middle[3];
+    const double arc = half.WidestEmptyArc(past, Up, Options(), middle);
+    EXPECT_GE(arc, 176.0 * Degree) << turn;
+    EXPECT_LE(arc, 186.0 * Degree) << turn;
+    EXPECT_GT(middle[0] * c + middle[1] * s, std::cos(5.0 * Degree)) << turn;
+    EXPECT_NEAR(middle[2], 0.0, 1e-12);
+    EXPECT_NEAR(std::hypot(middle[0], middle[1]), 1.0, 1e-12);
+  }
+  // All around: no arc wider than a sector or two. Nothing: every direction, and no middle.
+  Cloud full;
+  AddGrid(full, 0.0, 1.0, [](double, double) { return true; });
+  const double centre[3] = { 0.0, 0.0, 0.0 };
+  double middle[3];
+  EXPECT_LE(full.WidestEmptyArc(centre, Up, Options(), middle), 10.0 * Degree);
+  const Cloud none;
+  EXPECT_NEAR(none.WidestEmptyArc(centre, Up, Options(), middle), 360.0 * Degree, 1e-12);
+  EXPECT_EQ(std::hypot(middle[0], std::hypot(middle[1], middle[2])), 0.0);
 }
