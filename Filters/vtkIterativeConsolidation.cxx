@@ -615,14 +615,15 @@ std::vector<unsigned char> Supported(
 // h around it (near its tangent plane and facing its way, as in Supported) leave an empty arc
 // wider than FrontArc (Kernels/Surround.h); the front faces the middle of that arc. It can close
 // when a particle on the data, facing its way, lies ahead of it within the widest gap the reach
-// closes (2 x ReachFactor x h) and within FrontCone of that direction. A front that cannot close
-// is growth into a hole too wide to fill: past a rounded edge onto a face that no view saw (a
+// closes (2 x ReachFactor x h) and within FrontCone of that direction (a particle with no living
+// particle within FrontRadius x h faces no way, and goes). A front that cannot close is growth
+// into a hole too wide to fill: past a rounded edge onto a face that no view saw (a
 // mug's base, a chair seat's underside, a box on the floor) it continues the edge's curve and
 // lands 1-3 % of D off the face. Such fronts are taken back row by row until none is left (at
-// most PeelRounds rows); a hole's fill whose fronts met, and a band narrower than the reach,
-// keep theirs. The partial fills of bands wider than the reach go too, and they are mostly right
-// (the trefoil test's completeness 97.0 -> 92.7 %, docs/JOURNAL.md): hence an option, off by
-// default.
+// most PeelRounds rows); a hole's fill whose fronts met, and a band whose fronts stopped at most
+// 2 x ReachFactor x h apart, keep theirs. The partial fills of wider bands go too, and they are
+// mostly right (the trefoil test's completeness 97.0 -> 92.7 %, docs/JOURNAL.md):
+// hence an option, off by default.
 constexpr double FrontRadius = 1.0;
 constexpr double FrontArc = 150.0; // degrees
 constexpr double FrontCone = 45.0; // degrees
@@ -1646,7 +1647,7 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EnableRepulsion: " << (this->EnableRepulsion ? "On" : "Off") << "\n";
   os << indent << "WakeFactor: " << this->WakeFactor << "\n";
   os << indent << "ReachFactor: " << this->ReachFactor << "\n";
-  os << indent << "OnlyClosingFills: " << this->OnlyClosingFills << "\n";
+  os << indent << "OnlyClosingFills: " << (this->OnlyClosingFills ? "On" : "Off") << "\n";
   os << indent << "TargetSpacing: " << this->TargetSpacing << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "StopFraction: " << this->StopFraction << "\n";

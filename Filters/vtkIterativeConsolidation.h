@@ -194,14 +194,16 @@ public:
 
   ///@{
   /**
-   * Keep only the fills that can close: after the last pass, every front of a fill that cannot
-   * meet the data across its hole within the reach (2 x ReachFactor x h) is taken back to the
-   * data, row by row (docs/ALGORITHM.md, "Fronts that cannot close"). Off (the default), such
-   * fronts stay: a band a little wider than the reach keeps the part the loop filled, and the
-   * fill past a rounded edge onto a face that no view saw (a mug's base, the underside of a chair
-   * seat, boxes on a floor) lands 1-3 % of the diagonal off that face. On, those go, and so do
-   * partial fills: the choice between completeness and no surface that the data do not bound.
-   * In Augmented mode the inserted points whose nearest particle was taken back go too.
+   * Keep only the fills that can close: after the last pass, every front of a fill that is
+   * farther than 2 x ReachFactor x h from the data across its hole (the widest gap the reach
+   * closes) is taken back to the data, row by row (docs/ALGORITHM.md, "Fronts that cannot
+   * close"). Off (the default), such fronts stay: a band whose fronts stopped farther apart keeps
+   * the part the loop filled, and the fill past a rounded edge onto a face that no view saw (a
+   * mug's base, the underside of a chair seat, boxes on a floor) lands 1-3 % of the diagonal off
+   * that face. On, those go, and so do the partial fills: the choice between completeness and no
+   * surface that the data do not bound. In Augmented mode the inserted points whose nearest
+   * particle was taken back go too. It does nothing where nothing is filled (EnableRepulsion off
+   * or RepulsionIterations 0) or where the reach is unbounded (ReachFactor 0).
    */
   vtkSetMacro(OnlyClosingFills, vtkTypeBool);
   vtkGetMacro(OnlyClosingFills, vtkTypeBool);

@@ -41,7 +41,8 @@ constexpr int SurroundSectors = 72;
 
 /**
  * The widest empty arc of directions around x (see above), in radians, and in `middle` the unit
- * direction on the tangent plane through its middle (zero when every direction is empty).
+ * direction on the tangent plane through its middle (zero when no direction or every direction
+ * is empty).
  * `near(f)` calls f(index, xyz pointer) for every candidate data point (a superset of those
  * within Radius, as BucketedPoints::Candidates does), and normals[3 * index] is the unit normal
  * of that candidate.
@@ -97,7 +98,7 @@ double WidestEmptyArc(const double x[3], const double n[3], Near&& near, const d
   }
   const double sector = 2.0 * Pi / SurroundSectors;
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-  if (longest < SurroundSectors)
+  if (longest > 0 && longest < SurroundSectors)
   {
     // Sector k covers the angles from k x sector - Pi on; the run covers end - longest + 1 to end.
     const double angle = (end + 1 - 0.5 * longest) * sector - Pi;
