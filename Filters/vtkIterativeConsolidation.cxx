@@ -611,18 +611,18 @@ std::vector<unsigned char> Supported(
 }
 
 // Fronts that cannot close (OnlyClosingFills). After the last pass a particle off the data (no
-// scanned point within SupportDistance x h) is on a front when the particles within FrontRadius x
-// h around it (near its tangent plane and facing its way, as in Supported) leave an empty arc
-// wider than FrontArc (Kernels/Surround.h); the front faces the middle of that arc. It can close
-// when a particle on the data, facing its way, lies ahead of it within the widest gap the reach
-// closes (2 x ReachFactor x h) and within FrontCone of that direction (a particle with no living
-// particle within FrontRadius x h faces no way, and goes). A front that cannot close is growth
-// into a hole too wide to fill: past a rounded edge onto a face that no view saw (a
-// mug's base, a chair seat's underside, a box on the floor) it continues the edge's curve and
-// lands 1-3 % of D off the face. Such fronts are taken back row by row until none is left (at
-// most PeelRounds rows); a hole's fill whose fronts met, and a band whose fronts stopped at most
-// 2 x ReachFactor x h apart, keep theirs. The partial fills of wider bands go too, and they are
-// mostly right (the trefoil test's completeness 97.0 -> 92.7 %, docs/JOURNAL.md):
+// scanned point within SupportDistance x h) is on a front when the
+// particles within FrontRadius x h around it (near its tangent plane and facing its way, as in
+// Supported) leave an empty arc wider than FrontArc (Kernels/Surround.h); the front faces the
+// middle of that arc. It can close when a particle on the data, facing its way, lies ahead of it
+// within the widest gap the reach closes (2 x ReachFactor x h) and within FrontCone of that
+// direction (a particle with no living particle within FrontRadius x h faces no way, and goes). A
+// front that cannot close is growth into a hole too wide to fill: past a rounded edge onto a face
+// that no view saw (a mug's base, a chair seat's underside, a box on the floor) it continues the
+// edge's curve and lands 1-3 % of D off the face. Such fronts are taken back row by row until none
+// is left (at most PeelRounds rows); a hole's fill whose fronts met, and a band whose fronts
+// stopped at most 2 x ReachFactor x h apart, keep theirs. The partial fills of wider bands go too,
+// and they are mostly right (the trefoil test's completeness 97.0 -> 92.7 %, docs/JOURNAL.md):
 // hence an option, off by default.
 constexpr double FrontRadius = 1.0;
 constexpr double FrontArc = 150.0; // degrees
@@ -643,16 +643,24 @@ std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoi
   }
   const std::vector<unsigned char> frozen =
     vtkPointCloudUtilities::GetFlags(particles->GetPointData()->GetArray("Frozen"), n, 0);
+  // Every particle in one grid, with its unit normal in the grid's order; the rows taken back
+  // are skipped through `alive`.
+  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(
+    vtkPointCloudUtilities::GetCoordinates(particles->GetPoints()), FrontRadius * h);
   std::vector<double> unit(3 * static_cast<std::size_t>(n));
   std::vector<unsigned char> off(static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
+  for (std::size_t g = 0; g < grid.Ids.size(); ++g)
   {
-    double* m = &unit[3 * i];
+    const vtkIdType i = grid.Ids[g];
+    double* m = &unit[3 * g];
     normals->GetTuple(i, m);
     const double length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-    double x[3];
-    particles->GetPoint(i, x);
-    off[i] = length > 0.0 && !frozen[i] && !scanned.Within(x, SupportDistance * h);
+    // Off the data: no scanned point within SupportDistance x h, whichever way it faces. What is
+    // taken back must be no measured surface; with the facing test of Supported, the particles
+    // on the walls of the pieces that face each other across their gaps went too (completeness of
+    // the pieces from above 72.4 -> 60.8 %).
+    off[i] =
+      length > 0.0 && !frozen[i] && !scanned.Within(&grid.Coordinates[3 * g], SupportDistance * h);
     for (int c = 0; c < 3 && length > 0.0; ++c)
     {
       m[c] /= length;
@@ -665,48 +673,39 @@ std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoi
   const double arc = vtkMath::RadiansFromDegrees(FrontArc);
   const double cone = std::cos(vtkMath::RadiansFromDegrees(FrontCone));
   const double ahead = 2.0 * reach;
+  const double ahead2 = ahead * ahead;
   for (int row = 0; row < PeelRounds; ++row)
   {
-    // The living particles in a grid, with their unit normals in its order.
-    std::vector<vtkIdType> ids;
-    std::vector<double> xyz;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      if (alive[i])
-      {
-        ids.push_back(i);
-        double x[3];
-        particles->GetPoint(i, x);
-        xyz.insert(xyz.end(), x, x + 3);
-      }
-    }
-    const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(xyz, options.Radius);
-    std::vector<double> gridNormals(3 * grid.Ids.size());
-    for (std::size_t g = 0; g < grid.Ids.size(); ++g)
-    {
-      std::copy_n(&unit[3 * ids[grid.Ids[g]]], 3, &gridNormals[3 * g]);
-    }
     std::vector<unsigned char> peel(static_cast<std::size_t>(n), 0);
-    vtkPointCloudUtilities::For(0, n,
+    vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(grid.Ids.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
-        double x[3];
         double middle[3];
-        for (vtkIdType i = begin; i < end; ++i)
+        for (vtkIdType g = begin; g < end; ++g)
         {
+          const vtkIdType i = grid.Ids[g];
           if (!alive[i] || !off[i])
           {
             continue;
           }
-          particles->GetPoint(i, x);
-          const double* m = &unit[3 * i];
-          if (pcc::WidestEmptyArc(
-                x, m, grid.Near(x, options.Radius), gridNormals.data(), options, middle) <= arc)
+          const double* x = &grid.Coordinates[3 * g];
+          const double* m = &unit[3 * g];
+          const auto living = [&](auto&& f)
+          {
+            grid.Near(x, options.Radius)(
+              [&](std::int64_t s, const double* p)
+              {
+                if (alive[grid.Ids[s]])
+                {
+                  f(s, p);
+                }
+              });
+          };
+          if (pcc::WidestEmptyArc(x, m, living, unit.data(), options, middle) <= arc)
           {
             continue;
           }
           bool closes = false;
-          const double ahead2 = ahead * ahead;
           data.Grid.Near(x, ahead)(
             [&](std::int64_t s, const double* p)
             {
