@@ -622,8 +622,9 @@ std::vector<unsigned char> Supported(
 // edge's curve and lands 1-3 % of D off the face. Such fronts are taken back row by row until none
 // is left (at most PeelRounds rows); a hole's fill whose fronts met, and a band whose fronts
 // stopped at most 2 x ReachFactor x h apart, keep theirs. The partial fills of wider bands go too,
-// and they are mostly right (the trefoil test's completeness 97.0 -> 92.7 %, docs/JOURNAL.md):
-// hence an option, off by default.
+// and they are mostly right (the trefoil test's completeness 97.0 -> 92.7 %), but nothing in the
+// data tells them from the skirts (docs/JOURNAL.md): on by default, since a surface the data do
+// not bound is worse than a hole (the chair's residue 2.8-4.5 -> 0.04-0.32 %).
 constexpr double FrontRadius = 1.0;
 constexpr double FrontArc = 150.0; // degrees
 constexpr double FrontCone = 45.0; // degrees
@@ -1526,6 +1527,7 @@ int vtkIterativeConsolidation::RequestData(
           {
             keepPoints[i] = !inserted[i] || keep[locator->FindClosestPoint(points->GetPoint(i))];
           }
+          this->NumberOfMergedPoints -= std::count(keepPoints.begin(), keepPoints.end(), 0);
           points = Extract(points, keepPoints);
           vtkPointCloudUtilities::GenerateVertexCells(points);
         }

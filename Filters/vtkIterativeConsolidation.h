@@ -197,11 +197,11 @@ public:
    * Keep only the fills that can close: after the last pass, every front of a fill that is
    * farther than 2 x ReachFactor x h from the data across its hole (the widest gap the reach
    * closes) is taken back to the data, row by row (docs/ALGORITHM.md, "Fronts that cannot
-   * close"). Off (the default), such fronts stay: a band whose fronts stopped farther apart keeps
-   * the part the loop filled, and the fill past a rounded edge onto a face that no view saw (a
-   * mug's base, the underside of a chair seat, boxes on a floor) lands 1-3 % of the diagonal off
-   * that face. On, those go, and so do the partial fills: the choice between completeness and no
-   * surface that the data do not bound. In Augmented mode the inserted points whose nearest
+   * close"). On (the default), the fill past a rounded edge onto a face that no view saw (a mug's
+   * base, the underside of a chair seat, boxes on a floor), which lands 1-3 % of the diagonal off
+   * that face, goes, and so do the partial fills of bands wider than that gap, which are mostly
+   * right: the choice of no surface that the data do not bound over completeness. Off, every
+   * front stays where the passes left it. In Augmented mode the inserted points whose nearest
    * particle was taken back go too. It does nothing where nothing is filled (EnableRepulsion off
    * or RepulsionIterations 0) or where the reach is unbounded (ReachFactor 0).
    */
@@ -253,7 +253,8 @@ public:
   ///@{
   /**
    * Results of the last update: the particle fraction, h and Lavg, the target spacing used, the
-   * passes run, the particles and input points removed as outliers, the points merged, the
+   * passes run, the particles and input points removed as outliers, the points merged (less, in
+   * Augmented mode, those that went with the fronts taken back), the
    * far particles moved onto the wide quadric after the last pass, and the fraction of the
    * first pass's particles that lie on curves or in scattered volumes rather than on a surface
    * (past 0.2 the run warns: the input looks like no surface there), and the number of
@@ -293,7 +294,7 @@ protected:
   vtkTypeBool EnableRepulsion = true;
   double WakeFactor = 2.0;
   double ReachFactor = 1.5;
-  vtkTypeBool OnlyClosingFills = false;
+  vtkTypeBool OnlyClosingFills = true;
   double TargetSpacing = 0.0;
   int MaximumNumberOfIterations = 10;
   double StopFraction = 0.005;

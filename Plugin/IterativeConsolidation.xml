@@ -181,16 +181,16 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="OnlyClosingFills" command="SetOnlyClosingFills" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="OnlyClosingFills" command="SetOnlyClosingFills" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Keep only the fills that can close. After the last pass, every front of a fill that is
-          farther than twice Reach Factor x h from the data across its hole (the widest gap the
-          reach closes) is taken back to the data. Off, such fronts stay: a band whose fronts
-          stopped farther apart keeps what the passes filled of it, and the fill past a rounded
+          Keep only the fills that can close (on by default). After the last pass, every front
+          of a fill that is farther than twice Reach Factor x h from the data across its hole
+          (the widest gap the reach closes) is taken back to the data: the fill past a rounded
           edge onto a face that no view saw (a mug's base, the underside of a chair seat, boxes
-          on a floor) lands 1-3 % of the diagonal off that face. On, those go, and so do the
-          partial fills. With Reach Factor 0 (no bound) it does nothing.
+          on a floor), which lands 1-3 % of the diagonal off that face, and the partial fills of
+          wider bands, which are mostly right. Off, every front stays where the passes left it.
+          With Reach Factor 0 (no bound) it does nothing.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="EnableRepulsion" value="1"/>

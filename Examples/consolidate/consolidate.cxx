@@ -150,8 +150,9 @@ const char* const RunUsage = R"(usage: consolidate run IN -o OUT [options]
                      in the pass before (default 2; 0: only the particles drawn from them)
   --reach F          particles and merged points stay within F x h of a scanned point: fills
                      holes up to about 2 F h wide (default 1.5; 0: no bound)
-  --only-closing-fills  take back the fills that cannot close within the reach (no surface
-                     past rounded edges onto faces no view saw, nor partial fills)
+  --all-fills        keep the fills that cannot close within the reach too (by default they
+                     are taken back: the surface past rounded edges onto faces no view saw,
+                     and the partial fills of bands wider than the reach closes)
   --frozen NAME      input array whose nonzero points never move (thin features)
   --no-outliers      skip the outlier removal
   --no-repulsion     skip the repulsion (no hole filling: the paper's Fig. 2 top row)
@@ -676,7 +677,7 @@ int RunCommand(const Arguments& args)
   }
   consolidation->SetEnableOutlierRemoval(!args.Flag("no-outliers"));
   consolidation->SetEnableRepulsion(!args.Flag("no-repulsion"));
-  consolidation->SetOnlyClosingFills(args.Flag("only-closing-fills"));
+  consolidation->SetOnlyClosingFills(!args.Flag("all-fills"));
   consolidation->SetRandomSeed(static_cast<int>(args.Integer("seed", 1, 0, 2147483647)));
   Progress::Attach(consolidation, "consolidate");
   const Stopwatch clock;
@@ -894,7 +895,7 @@ int main(int argc, char** argv)
         { "output", "reference", "mode", "spacing", "fraction", "mu", "radius", "wlop-iterations",
           "repulsion-iterations", "passes", "stop", "wake", "reach", "frozen", "seed",
           "particles-out", "samples" },
-        { "no-outliers", "no-repulsion", "only-closing-fills" }, RunUsage } },
+        { "no-outliers", "no-repulsion", "all-fills" }, RunUsage } },
     { "demo", { Demo, { "shape", "points", "out", "seed", "samples" }, {}, DemoUsage } },
   };
 #if defined(__GLIBC__)

@@ -191,7 +191,10 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // completeness(1 %) 98.1 %, hole fill 90.1 %, NN CV 0.158, 231 particles projected (seeds 5 / 7
 // / 9 / 11: residue 0.010 / 0.005 / 0 / 0.003 %; the bench's scans without outliers, seeds 1-4,
 // 0.002-0.058 %). The run must also finish without the runaway warning (the reach stops the
-// fronts).
+// fronts). Those figures keep every fill (OnlyClosingFills off); by default the partial fills of
+// the bands wider than the reach closes are taken back (measured: residue 0 %, accuracy mean
+// 0.032 %, completeness 92.7 %, hole fill 65.8 %, NN CV 0.160; off: 0 %, 0.040 %, 97.0 %, 84.6 %,
+// 0.159).
 TEST(IterativeConsolidation, TrefoilScanMeetsTheTargets)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
@@ -214,9 +217,20 @@ TEST(IterativeConsolidation, TrefoilScanMeetsTheTargets)
   EXPECT_LT(q->GetAccuracyMedian(), 0.001);
   EXPECT_LE(q->GetAccuracyMean(), 0.001);
   EXPECT_LE(q->GetOutlierResidue(), 0.001);
-  EXPECT_GE(q->GetCompleteness(1), 0.97);
-  EXPECT_GE(q->GetHoleFill(), 0.8);
+  EXPECT_GE(q->GetCompleteness(1), 0.91);
+  EXPECT_GE(q->GetHoleFill(), 0.6);
   EXPECT_LE(q->GetUniformityCV(), 0.2);
+  EXPECT_GT(consolidation->GetNumberOfOpenFrontParticles(), 0);
+
+  consolidation->OnlyClosingFillsOff();
+  consolidation->Update();
+  const auto all = Evaluate(consolidation->GetOutput(), scan);
+  Print("all fills", all);
+  EXPECT_EQ(consolidation->GetNumberOfOpenFrontParticles(), 0);
+  EXPECT_LE(all->GetAccuracyMean(), 0.001);
+  EXPECT_LE(all->GetOutlierResidue(), 0.001);
+  EXPECT_GE(all->GetCompleteness(1), 0.97);
+  EXPECT_GE(all->GetHoleFill(), 0.8);
 }
 
 // The paper's Fig. 10 mode: four views, 20 % near-surface outliers (within a band around the
@@ -342,31 +356,39 @@ TEST(IterativeConsolidation, WhatTheSensorsSawStaysEmpty)
 
 // The fill past a rounded edge onto a face that no view saw (the mug's base and the top of its
 // rim, from two level views) continues the edge's curve and lands off the face; with
-// OnlyClosingFills those fronts, which cannot close within the reach, are taken back. Measured
-// on this scan: residue 0.49 -> 0.12 % (what is left lies in the notch between the handle and
-// the wall), accuracy mean 0.053 -> 0.034 % of D. A fill whose fronts met (the two legs' inner
-// sides and crotch, from the same views) keeps all of it: hole fill 100 %.
+// OnlyClosingFills (the default) those fronts, which cannot close within the reach, are taken
+// back. Measured on this scan: residue 0.49 -> 0.12 % (what is left lies in the notch between the
+// handle and the wall), accuracy mean 0.053 -> 0.034 % of D. A fill whose fronts met (the two
+// legs' inner sides and crotch, from the same views) keeps all of it: hole fill 100 %.
 TEST(IterativeConsolidation, OnlyClosingFillsTakeBackTheFrontsThatCannotClose)
 {
   const Scan mug = MakeScan("mug", 200000, 0.02);
   vtkNew<vtkIterativeConsolidation> consolidation;
   consolidation->SetInputData(mug.Points);
-  consolidation->OnlyClosingFillsOn();
+  EXPECT_TRUE(consolidation->GetOnlyClosingFills());
   const auto closing = RunAndEvaluate(consolidation, mug);
   Print("mug      ", closing);
   EXPECT_GT(consolidation->GetNumberOfOpenFrontParticles(), 0);
   EXPECT_LE(closing->GetOutlierResidue(), 0.0025);
   EXPECT_LE(closing->GetAccuracyMean(), 0.00045);
+  consolidation->OnlyClosingFillsOff();
+  const auto open = RunAndEvaluate(consolidation, mug);
+  Print("all fills", open);
+  EXPECT_GT(open->GetOutlierResidue(), 2.0 * closing->GetOutlierResidue());
 
   // Augmented: the inserted points of those fronts go with their particles (measured: 266 of
-  // them, residue 0.072 -> 0.056 %).
+  // them, residue 0.072 -> 0.056 %), and the count of merged points with them.
   consolidation->SetOutputModeToAugmented();
-  consolidation->OnlyClosingFillsOff();
   const auto augmented = RunAndEvaluate(consolidation, mug);
   consolidation->OnlyClosingFillsOn();
   const auto augmentedClosing = RunAndEvaluate(consolidation, mug);
   EXPECT_LT(augmentedClosing->GetNumberOfPoints() + 100, augmented->GetNumberOfPoints());
   EXPECT_LT(augmentedClosing->GetOutlierResidue(), augmented->GetOutlierResidue());
+  const std::vector<unsigned char> inserted = vtkPointCloudUtilities::GetFlags(
+    consolidation->GetOutput()->GetPointData()->GetArray("Inserted"),
+    consolidation->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(
+    std::count(inserted.begin(), inserted.end(), 1), consolidation->GetNumberOfMergedPoints());
   consolidation->SetOutputModeToConsolidated();
 
   const Scan legs = MakeScan("twolegs", 60000, 0.02);
