@@ -4,7 +4,8 @@
                                                         [--only NAME ...]
 
 Each figure is a grid of small panels, one render view each, joined into one PNG
-(<out>/guide-<name>.png; names: before-after, passes, outliers, thin-parts, frozen). The quality figures of
+(<out>/guide-<name>.png; names: before-after, passes, outliers, thin-parts, undersides,
+frozen). The quality figures of
 every panel (Point Cloud Quality against the true surface) are printed and written next to it
 (<out>/guide-<name>.txt), so the numbers in the guide can be checked against the pictures.
 Deterministic: fixed seeds, the same points on every run. The plugin is PV_PLUGIN_PATH's
@@ -22,7 +23,7 @@ from vtkmodules.vtkFiltersCore import vtkImageAppend
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkImagingCore import vtkImageConstantPad
 
-FIGURES = ("before-after", "passes", "outliers", "thin-parts", "frozen")
+FIGURES = ("before-after", "passes", "outliers", "thin-parts", "undersides", "frozen")
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--plugin", help="path of PointCloudConsolidationPlugin.so")
 here = os.path.dirname(os.path.abspath(__file__))
@@ -272,6 +273,36 @@ def thin_parts():
     save_grid("thin-parts", rows)
 
 
+def undersides():
+    say("--- undersides: chair, 4 views 20 degrees above, 100k points, 2 % outliers, noise 0.2 %")
+    surface = SampleShape(Shape="Chair")
+    scan = VirtualScanner(Input=surface, NumberOfViews=4, Elevation=20.0,
+                          TargetNumberOfPoints=100000, DepthNoise=0.002, OutlierFraction=0.02,
+                          RandomSeed=1)
+    surface.UpdatePipeline()
+    bounds = surface.GetDataInformation().GetBounds()
+    diagonal = sum((bounds[2 * c + 1] - bounds[2 * c]) ** 2 for c in range(3)) ** 0.5
+    # From below and aside: the seat's underside, which no view saw.
+    camera = ([0.9, -0.7, -0.55], [0.0, 0.0, 1.0])
+    describe("chair: raw scan", scan, surface, scan)
+    row = [panel([(scan, ("IsOutlier", [GREY, RED, RED]))], "raw scan", camera, (260, 260), 1.2,
+                 surface)]
+    for label, closing in (("every fill kept", 0), ("consolidated", 1)):
+        result = IterativeConsolidation(Input=scan, OnlyClosingFills=closing)
+        timed(result)
+        describe("chair, %s" % label, result, surface, scan)
+        # Red: the points farther than 1 % of D from the true surface.
+        distance = PointCloudQuality(Input=result, Reference=surface, RawScan=scan)
+        off = PythonCalculator(Input=distance, ArrayName="OffSurface",
+                               Expression="(abs(DistanceToSurface) > %r) * 1" % (0.01 * diagonal))
+        row.append(panel([(off, ("OffSurface", [BLUE, RED]))], label, camera, (260, 260), 1.2,
+                         surface))
+        Delete(off)
+        Delete(distance)
+        Delete(result)
+    save_grid("undersides", [row])
+
+
 def frozen_case(name, surface, views, query, camera):
     """One row: the scan with the selected points black, consolidated without and with Frozen."""
     scan = VirtualScanner(Input=surface, NumberOfViews=views, TargetNumberOfPoints=30000,
@@ -312,7 +343,7 @@ def frozen():
 
 
 for name, make in (("before-after", before_after), ("passes", passes), ("outliers", outliers),
-                   ("thin-parts", thin_parts), ("frozen", frozen)):
+                   ("thin-parts", thin_parts), ("undersides", undersides), ("frozen", frozen)):
     if not args.only or name in args.only:
         del report[:]
         make()
