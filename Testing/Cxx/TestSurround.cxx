@@ -24,28 +24,25 @@ struct Cloud
     Points.insert(Points.end(), { x, y, z });
     Normals.insert(Normals.end(), { 0.0, 0.0, nz });
   }
-  bool Surrounds(const double x[3], const double n[3], const pcc::SurroundOptions& options) const
+  // Every point is a candidate, as BucketedPoints::Near would give a superset.
+  auto Near() const
   {
-    const auto near = [this](auto&& f)
+    return [this](auto&& f)
     {
       for (std::size_t i = 0; i < this->Points.size() / 3; ++i)
       {
         f(static_cast<std::int64_t>(i), &this->Points[3 * i]);
       }
     };
-    return pcc::Surrounded(x, n, near, this->Normals.data(), options);
+  }
+  bool Surrounds(const double x[3], const double n[3], const pcc::SurroundOptions& options) const
+  {
+    return pcc::Surrounded(x, n, this->Near(), this->Normals.data(), options);
   }
   double WidestEmptyArc(const double x[3], const double n[3], const pcc::SurroundOptions& options,
     double middle[3]) const
   {
-    const auto near = [this](auto&& f)
-    {
-      for (std::size_t i = 0; i < this->Points.size() / 3; ++i)
-      {
-        f(static_cast<std::int64_t>(i), &this->Points[3 * i]);
-      }
-    };
-    return pcc::WidestEmptyArc(x, n, near, this->Normals.data(), options, middle);
+    return pcc::WidestEmptyArc(x, n, this->Near(), this->Normals.data(), options, middle);
   }
 };
 
