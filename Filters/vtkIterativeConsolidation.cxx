@@ -40,6 +40,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -630,6 +631,44 @@ constexpr double FrontArc = 150.0; // degrees
 constexpr double FrontCone = 45.0; // degrees
 constexpr int PeelRounds = 16;
 
+// Every particle of a set in one grid (cells of FrontRadius x h), with its unit normal in the
+// grid's order, and whether it may move: it has a normal and is not Frozen.
+struct ParticleGrid : pcc::BucketedPoints
+{
+  ParticleGrid(vtkPolyData* particles, vtkDataArray* normals, double h)
+    : pcc::BucketedPoints(vtkPointCloudUtilities::BucketPoints(
+        vtkPointCloudUtilities::GetCoordinates(particles->GetPoints()), FrontRadius * h))
+    , Unit(3 * this->Ids.size())
+    , Moves(vtkPointCloudUtilities::GetFlags(
+        particles->GetPointData()->GetArray("Frozen"), particles->GetNumberOfPoints(), 0))
+  {
+    for (std::size_t g = 0; g < this->Ids.size(); ++g)
+    {
+      const vtkIdType i = this->Ids[g];
+      double* m = &this->Unit[3 * g];
+      normals->GetTuple(i, m);
+      const double length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+      this->Moves[i] = length > 0.0 && !this->Moves[i];
+      for (int c = 0; c < 3 && length > 0.0; ++c)
+      {
+        m[c] /= length;
+      }
+    }
+  }
+  std::vector<double> Unit;
+  std::vector<unsigned char> Moves; ///< by input id
+};
+
+// The tangent-plane neighbourhood of a front (see FrontRadius).
+pcc::SurroundOptions FrontOptions(double h)
+{
+  pcc::SurroundOptions options;
+  options.Radius = FrontRadius * h;
+  options.MaxElevationTan = std::tan(vtkMath::RadiansFromDegrees(SurroundElevation));
+  options.MinNormalDot = std::cos(vtkMath::RadiansFromDegrees(SurroundNormalAngle));
+  return options;
+}
+
 // Per particle of `particles`: 0 where it lies on a row of a front that cannot close (see
 // FrontRadius), else 1.
 std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoints& scanned,
@@ -642,35 +681,19 @@ std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoi
   {
     return alive;
   }
-  const std::vector<unsigned char> frozen =
-    vtkPointCloudUtilities::GetFlags(particles->GetPointData()->GetArray("Frozen"), n, 0);
-  // Every particle in one grid, with its unit normal in the grid's order; the rows taken back
-  // are skipped through `alive`.
-  const pcc::BucketedPoints grid = vtkPointCloudUtilities::BucketPoints(
-    vtkPointCloudUtilities::GetCoordinates(particles->GetPoints()), FrontRadius * h);
-  std::vector<double> unit(3 * static_cast<std::size_t>(n));
+  // The rows taken back are skipped through `alive`.
+  const ParticleGrid grid(particles, normals, h);
   std::vector<unsigned char> off(static_cast<std::size_t>(n));
   for (std::size_t g = 0; g < grid.Ids.size(); ++g)
   {
     const vtkIdType i = grid.Ids[g];
-    double* m = &unit[3 * g];
-    normals->GetTuple(i, m);
-    const double length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
     // Off the data: no scanned point within SupportDistance x h, whichever way it faces. What is
     // taken back must be no measured surface; with the facing test of Supported, the particles
     // on the walls of the pieces that face each other across their gaps went too (completeness of
     // the pieces from above 72.4 -> 60.8 %).
-    off[i] =
-      length > 0.0 && !frozen[i] && !scanned.Within(&grid.Coordinates[3 * g], SupportDistance * h);
-    for (int c = 0; c < 3 && length > 0.0; ++c)
-    {
-      m[c] /= length;
-    }
+    off[i] = grid.Moves[i] && !scanned.Within(&grid.Coordinates[3 * g], SupportDistance * h);
   }
-  pcc::SurroundOptions options;
-  options.Radius = FrontRadius * h;
-  options.MaxElevationTan = std::tan(vtkMath::RadiansFromDegrees(SurroundElevation));
-  options.MinNormalDot = std::cos(vtkMath::RadiansFromDegrees(SurroundNormalAngle));
+  const pcc::SurroundOptions options = FrontOptions(h);
   const double arc = vtkMath::RadiansFromDegrees(FrontArc);
   const double cone = std::cos(vtkMath::RadiansFromDegrees(FrontCone));
   const double ahead = 2.0 * reach;
@@ -690,7 +713,7 @@ std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoi
             continue;
           }
           const double* x = &grid.Coordinates[3 * g];
-          const double* m = &unit[3 * g];
+          const double* m = &grid.Unit[3 * g];
           const auto living = [&](auto&& f)
           {
             grid.Near(x, options.Radius)(
@@ -702,7 +725,7 @@ std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoi
                 }
               });
           };
-          if (pcc::WidestEmptyArc(x, m, living, unit.data(), options, middle) <= arc)
+          if (pcc::WidestEmptyArc(x, m, living, grid.Unit.data(), options, middle) <= arc)
           {
             continue;
           }
@@ -730,6 +753,110 @@ std::vector<unsigned char> ClosingFills(vtkPolyData* particles, const ScannedPoi
     }
   }
   return alive;
+}
+
+// Free rims held at the data's edge. The repulsion pushes the last particle of a free rim (a
+// border where the data end, or the rim of a hole left open) outward, and the support test stops
+// it only once no scanned point lies within SupportDistance x h (0.23 h past the last one), or
+// never where a stray point past the border (a box outlier near the surface's extension, a
+// scanner's mixed pixel at a silhouette) keeps it on the data. After the last pass a particle on
+// the data whose neighbours leave an empty arc wider than FrontArc (as for the fronts, see
+// FrontRadius) is moved back along the middle of that arc to the RimRank-th farthest scanned
+// point within h that faces its way: one or two stray points do not count as the data's extent,
+// and where the data end, the rim ends. Particles off the data (the fronts of the fills that
+// close) keep their places.
+constexpr int RimRank = 3;
+
+// Moves the rim particles of `particles` (see RimRank); returns how many moved. A rim particle
+// whose neighbours along the rim lay farther out before they moved back has its empty arc
+// narrowed by them, so the moves repeat (at most RimRounds times) until none is left.
+constexpr int RimRounds = 4;
+vtkIdType HoldRimsAtTheData(vtkPolyData* particles, const ScannedPoints& scanned, double h)
+{
+  vtkDataArray* normals = NormalsOf(particles);
+  if (!normals)
+  {
+    return 0;
+  }
+  const pcc::SurroundOptions options = FrontOptions(h);
+  const double arc = vtkMath::RadiansFromDegrees(FrontArc);
+  const double near = SupportDistance * h;
+  const double h2 = h * h;
+  std::vector<unsigned char> moved(static_cast<std::size_t>(particles->GetNumberOfPoints()), 0);
+  for (int round = 0; round < RimRounds; ++round)
+  {
+    const ParticleGrid grid(particles, normals, h);
+    // Shifts along the arc's middle, from the positions before this round's moves (the same at
+    // any thread count and in any order).
+    std::vector<double> shift(grid.Coordinates.size(), 0.0);
+    vtkPointCloudUtilities::For(0, static_cast<vtkIdType>(grid.Ids.size()),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        double middle[3];
+        double side[3];
+        for (vtkIdType g = begin; g < end; ++g)
+        {
+          const double* x = &grid.Coordinates[3 * g];
+          const double* m = &grid.Unit[3 * g];
+          if (!grid.Moves[grid.Ids[g]] || !scanned.Within(x, near) ||
+            pcc::WidestEmptyArc(
+              x, m, grid.Near(x, options.Radius), grid.Unit.data(), options, middle) <= arc)
+          {
+            continue;
+          }
+          // The RimRank largest extents along the middle, largest first, of the scanned points
+          // within h in a strip SupportDistance x h wide each side of it (a wider one reaches
+          // the data beside the rim where the middle is oblique to it).
+          vtkMath::Cross(m, middle, side);
+          std::array<double, RimRank> extent;
+          extent.fill(-std::numeric_limits<double>::infinity());
+          scanned.Grid.Near(x, h)(
+            [&](std::int64_t s, const double* p)
+            {
+              const double d[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+              if (vtkMath::Dot(d, d) > h2 || std::abs(vtkMath::Dot(d, side)) > near ||
+                (!scanned.Normals.empty() && vtkMath::Dot(&scanned.Normals[3 * s], m) < 0.0))
+              {
+                return;
+              }
+              double t = vtkMath::Dot(d, middle);
+              for (double& e : extent)
+              {
+                if (t > e)
+                {
+                  std::swap(t, e);
+                }
+              }
+            });
+          const double back = extent.back();
+          if (back < 0.0 && std::isfinite(back))
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              shift[3 * g + c] = back * middle[c];
+            }
+          }
+        }
+      });
+    bool any = false;
+    for (std::size_t g = 0; g < grid.Ids.size(); ++g)
+    {
+      const double* d = &shift[3 * g];
+      if (d[0] != 0.0 || d[1] != 0.0 || d[2] != 0.0)
+      {
+        const double* x = &grid.Coordinates[3 * g];
+        particles->GetPoints()->SetPoint(grid.Ids[g], x[0] + d[0], x[1] + d[1], x[2] + d[2]);
+        moved[grid.Ids[g]] = 1;
+        any = true;
+      }
+    }
+    particles->GetPoints()->Modified();
+    if (!any)
+    {
+      break;
+    }
+  }
+  return std::count(moved.begin(), moved.end(), 1);
 }
 
 // Input that is no surface at the scale h: a particle lies on a curve (or a strand thinner than
@@ -1115,6 +1242,7 @@ int vtkIterativeConsolidation::RequestData(
   this->NumberOfMergedPoints = 0;
   this->NumberOfProjectedParticles = 0;
   this->NumberOfOpenFrontParticles = 0;
+  this->NumberOfRimParticles = 0;
   this->NonSurfaceFraction = 0.0;
   this->NumberOfSensors = 0;
 
@@ -1535,6 +1663,7 @@ int vtkIterativeConsolidation::RequestData(
         vtkPointCloudUtilities::GenerateVertexCells(particles);
       }
     }
+    this->NumberOfRimParticles = HoldRimsAtTheData(particles, scanned, h);
     if (this->CheckAbort())
     {
       return 1;
@@ -1665,6 +1794,7 @@ void vtkIterativeConsolidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfMergedPoints: " << this->NumberOfMergedPoints << "\n";
   os << indent << "NumberOfProjectedParticles: " << this->NumberOfProjectedParticles << "\n";
   os << indent << "NumberOfOpenFrontParticles: " << this->NumberOfOpenFrontParticles << "\n";
+  os << indent << "NumberOfRimParticles: " << this->NumberOfRimParticles << "\n";
   os << indent << "NonSurfaceFraction: " << this->NonSurfaceFraction << "\n";
   os << indent << "NumberOfSensors: " << this->NumberOfSensors << "\n";
 }

@@ -51,6 +51,12 @@
  * of a filled band), where that move is at most h, more than twice the fit's residual, and stays
  * within the reach: the passes' extrapolation compounds the errors of local fits, one wide fit
  * does not. In Augmented mode the far merged points move likewise; the input's points never.
+ * Last (with EnableRepulsion, which pushes them outward), each particle on the data at a free rim
+ * (a border where the data end, or the rim of a hole left open: its neighbours within h leave an
+ * empty arc wider than 150 degrees) moves back along the middle of that arc to where the data end
+ * (the third farthest scanned point within h ahead of it, so that a stray point past the border
+ * does not count), repeated until no rim particle lies past its data (docs/ALGORITHM.md,
+ * "Rims held at the data's edge").
  *
  * Output 0 (OutputMode Consolidated, the default): all final particles up-sampled to
  * TargetSpacing (0: automatic, see there), with Normals, Inserted (0 for particles, 1 for refined
@@ -259,8 +265,8 @@ public:
    * first pass's particles that lie on curves or in scattered volumes rather than on a surface
    * (past 0.2 the run warns: the input looks like no surface there), and the number of
    * distinct sensor positions that kept the fills off what the sensors saw (0: the input has no
-   * usable SensorPosition array), and the particles taken back from fronts that cannot close
-   * (OnlyClosingFills; 0 when it is off).
+   * usable SensorPosition array), the particles taken back from fronts that cannot close
+   * (OnlyClosingFills; 0 when it is off), and the rim particles moved back to the data's edge.
    */
   vtkGetMacro(ComputedParticleFraction, double);
   vtkGetMacro(ComputedSupportRadius, double);
@@ -274,6 +280,7 @@ public:
   vtkGetMacro(NonSurfaceFraction, double);
   vtkGetMacro(NumberOfSensors, int);
   vtkGetMacro(NumberOfOpenFrontParticles, vtkIdType);
+  vtkGetMacro(NumberOfRimParticles, vtkIdType);
   ///@}
 
 protected:
@@ -313,6 +320,7 @@ protected:
   double NonSurfaceFraction = 0.0;
   int NumberOfSensors = 0;
   vtkIdType NumberOfOpenFrontParticles = 0;
+  vtkIdType NumberOfRimParticles = 0;
 
 private:
   vtkIterativeConsolidation(const vtkIterativeConsolidation&) = delete;

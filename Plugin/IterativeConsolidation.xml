@@ -262,6 +262,15 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <IdTypeVectorProperty name="NumberOfRimParticles" command="GetNumberOfRimParticles" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>
+          Particles the last update moved back to where the data end: those on a free rim (the
+          border of a scanned sheet, the rim of a hole left open) that the repulsion had pushed
+          past the last scanned points.
+        </Documentation>
+      </IdTypeVectorProperty>
+
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>
         <Property name="TargetSpacing"/>

@@ -721,6 +721,8 @@ int RunCommand(const Arguments& args)
     std::cout << "  particles taken back from fills that cannot close: "
               << consolidation->GetNumberOfOpenFrontParticles() << "\n";
   }
+  std::cout << "  rim particles moved back to the data's edge: "
+            << consolidation->GetNumberOfRimParticles() << "\n";
   vtkSmartPointer<vtkPointCloudQuality> quality;
   if (reference)
   {
@@ -746,6 +748,7 @@ int RunCommand(const Arguments& args)
       .Number("non_surface_fraction", consolidation->GetNonSurfaceFraction())
       .Integer("sensors", consolidation->GetNumberOfSensors())
       .Integer("open_front_particles", consolidation->GetNumberOfOpenFrontParticles())
+      .Integer("rim_particles", consolidation->GetNumberOfRimParticles())
       .Number("seconds", seconds);
     if (quality)
     {

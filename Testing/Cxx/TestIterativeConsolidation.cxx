@@ -436,9 +436,11 @@ TEST(IterativeConsolidation, SensorPositionsThatAreNoStationsAreNotUsed)
 
 // A scanned sheet whose data simply end (a true border): its particles stay on the data, since
 // past the border the data lie on one side only (SurroundEmptyAngle), with the reach and
-// without it. Measured (seed 4): the consolidated output reaches 0.23 h past the border with and
-// without the reach; before the growth was bounded by the data it reached 1.5 h (the reach),
-// and 3 x the reach without one, still growing in the last pass.
+// without it, and its rim particles end where the data end (HoldRimsAtTheData). Measured (seed
+// 4): the consolidated output reaches 0.073 h past the border with and without the reach; 0.23 h
+// before the rims were held (the repulsion pushed them out until no scanned point lay within
+// h/4); before the growth was bounded by the data it reached 1.5 h (the reach), and 3 x the
+// reach without one, still growing in the last pass.
 TEST(IterativeConsolidation, OpenSheetStaysWhereItsDataEnd)
 {
   vtkNew<vtkVirtualScanner> scanner;
@@ -470,8 +472,9 @@ TEST(IterativeConsolidation, OpenSheetStaysWhereItsDataEnd)
               << consolidation->GetNumberOfIterationsRun() << ", beyond the border: scanned "
               << scanned << ", consolidated " << consolidated << ", particles " << particles
               << "\n";
-    EXPECT_LE(particles, 0.3 * h);
-    EXPECT_LE(consolidated, 0.3 * h);
+    EXPECT_LE(particles, 0.1 * h);
+    EXPECT_LE(consolidated, 0.1 * h);
+    EXPECT_GT(consolidation->GetNumberOfRimParticles(), 0);
   }
 }
 
@@ -861,11 +864,11 @@ TEST(IterativeConsolidation, InputThatIsNoSurfaceIsNamed)
 }
 
 // A terrain tile seen from four sides 45 degrees above, 2 % outliers: a surface whose border is
-// real (nothing lies past it). The target for the border growth is 0.5 % of D; it is not
-// met: measured 2.36 % here (60k points, h = 0.148), 1.0-1.8 % at 200k, where it comes from
-// particles held by the stray outliers that lie near the border and survive the outlier removal
-// (docs/JOURNAL.md). The bound below catches a border that runs away, as they all did before
-// the growth was bounded by the data (2.5-3.5 x the area on real height fields).
+// real (nothing lies past it). The target for the border growth is 0.5 % of D: measured
+// 0.16 % here (60k points, h = 0.148), 2.36 % before the rims were held at the data's edge (the
+// particles held there by the stray outliers that lie near the border and survive the outlier
+// removal, and the repulsion's push; docs/JOURNAL.md). Before the growth was bounded by the data,
+// borders ran away (2.5-3.5 x the area on real height fields).
 TEST(IterativeConsolidation, TerrainTile)
 {
   const Scan scan = MakeScan("terrain", 60000, 0.02, 0.0, 4, 45.0);
@@ -880,7 +883,7 @@ TEST(IterativeConsolidation, TerrainTile)
   EXPECT_LE(q->GetOutlierResidue(), 0.001);
   EXPECT_LE(q->GetAccuracyMean(), 0.0005);
   EXPECT_GE(q->GetCompleteness(1), 0.97);
-  EXPECT_LE(q->GetBorderGrowth(), 0.03);
+  EXPECT_LE(q->GetBorderGrowth(), 0.005);
   EXPECT_EQ(q->GetNumberOfPieces(), 1);
 }
 
