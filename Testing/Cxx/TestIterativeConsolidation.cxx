@@ -192,9 +192,9 @@ TEST(IterativeConsolidation, TwoLegsScanIsCleanedAndItsHolesFilled)
 // / 9 / 11: residue 0.010 / 0.005 / 0 / 0.003 %; the bench's scans without outliers, seeds 1-4,
 // 0.002-0.058 %). The run must also finish without the runaway warning (the reach stops the
 // fronts). Those figures keep every fill (OnlyClosingFills off); by default the partial fills of
-// the bands wider than the reach closes are taken back (measured: residue 0 %, accuracy mean
-// 0.032 %, completeness 92.7 %, hole fill 65.8 %, NN CV 0.160; off: 0 %, 0.040 %, 97.0 %, 84.6 %,
-// 0.159).
+// the bands wider than the reach closes are taken back, and the rims left open end where their
+// data end (measured: residue 0 %, accuracy mean 0.032 %, completeness 92.5 %, hole fill 65.4 %,
+// NN CV 0.160; off: 0 %, 0.040 %, 97.0 %, 84.5 %, 0.159).
 TEST(IterativeConsolidation, TrefoilScanMeetsTheTargets)
 {
   const Scan scan = MakeScan("trefoil", 200000, 0.02);
