@@ -1040,7 +1040,7 @@ void AddScanConfidence(vtkPolyData* particles, const ScannedPoints& scanned, dou
 // particles weighted by their confidence (ConfidenceScale): in effect to the scanned-side
 // particles around it, FarIterations times (fit at the point, project, fit again), and it keeps
 // the move if it is at most FarMove x h, more than FarSignificance x the last fit's residual,
-// and stays within the reach. Why: the repulsion
+// that residual is at most FarResidual x h, and it stays within the reach. Why: the repulsion
 // extrapolates a hole's front from the front of the pass before, and the errors of those local
 // fits compound pass by pass (the trefoil tube's flaps and sheets, docs/ALGORITHM.md); one fit of
 // ten coefficients to the scanned sides on both banks of the band, over a support as wide as the
@@ -1063,6 +1063,13 @@ constexpr double FarMove = 1.0;
 // rule; moved particles made worse by more than 0.1 % of D 46 / 30 / 44 against 208 / 156 /
 // 211).
 constexpr double FarSignificance = 2.0;
+// And only where that residual is at most FarResidual x h: over the crotch of the feet and the
+// two legs (four views from above) the quadric spans the arch no view saw and the legs' inner
+// walls, which it cannot follow (0.09-0.16 h), and its moves carried the fill, which the passes
+// had closed near the arch, 0.02-0.03 below it (residue 0.157-0.313 -> 0.000-0.123 % with the
+// bound); the fits that help, on the trefoil and the torus, stay below 0.11 h (medians 0.03-0.04
+// h; docs/JOURNAL.md).
+constexpr double FarResidual = 0.1;
 
 // The points the far particles' quadrics are fitted to: the particles sorted by a grid of half the
 // support, with their normals and scan confidences (the fits' weights).
@@ -1143,7 +1150,7 @@ vtkIdType ProjectFarPoints(vtkPolyData* target, bool insertedOnly, const FarSurf
         }
         const double move = std::sqrt(pcc::detail::Distance2(x, y));
         changed[i] = projected && move <= FarMove * h && move > FarSignificance * residual &&
-          (reach <= 0.0 || scanned.Within(y, reach));
+          residual <= FarResidual * h && (reach <= 0.0 || scanned.Within(y, reach));
       }
     });
   const vtkIdType count = std::count(changed.begin(), changed.end(), 1);

@@ -48,9 +48,11 @@
  * still growing: on parts thinner than about 2h it leaves the surface). Then, with
  * EnableRepulsion, each particle farther than h/2 from the scan moves onto the general quadric
  * fitted over 4h to the confidence-weighted particles around it (the scanned sides on both banks
- * of a filled band), where that move is at most h, more than twice the fit's residual, and stays
- * within the reach: the passes' extrapolation compounds the errors of local fits, one wide fit
- * does not. In Augmented mode the far merged points move likewise; the input's points never.
+ * of a filled band), where that move is at most h, more than twice the fit's residual, that
+ * residual at most h/10 (a looser fit, across an arch and the walls below it, misplaces the
+ * fill), and the move stays within the reach: the passes' extrapolation compounds the errors of
+ * local fits, one wide fit does not. In Augmented mode the far merged points move likewise; the
+ * input's points never.
  * Last (with EnableRepulsion, which pushes them outward), each particle on the data at a free rim
  * (a border where the data end, or the rim of a hole left open: its neighbours within h leave an
  * empty arc wider than 150 degrees) moves back along the middle of that arc to where the data end

@@ -887,6 +887,26 @@ TEST(IterativeConsolidation, TerrainTile)
   EXPECT_EQ(q->GetNumberOfPieces(), 1);
 }
 
+// The feet from four views 20 degrees above, 2 % outliers: the arch of the crotch faces down,
+// and no view sees it. Its fill closes (the fronts meet), and the passes leave it near the arch;
+// the wide quadric of the far projection (4h) spans the arch and the legs' inner walls, fits them
+// with a residual of 0.09-0.16 h, and would carry the fill 0.02-0.03 below the arch (1-1.5 % of
+// D). A fit that loose moves nothing (FarResidual). Measured (seed 3): residue 0.001 %, accuracy
+// mean 0.037 %, hole fill 77.5 %; with every fit's move kept 0.195 %, 0.037 %, 69.1 %.
+TEST(IterativeConsolidation, TheArchNoViewSawIsClosedOnIt)
+{
+  const Scan scan = MakeScan("feet", 200000, 0.02, 0.0, 4, 20.0);
+  vtkNew<vtkIterativeConsolidation> consolidation;
+  consolidation->SetInputData(scan.Points);
+  const auto q = RunAndEvaluate(consolidation, scan);
+  Print("feet     ", q);
+  std::cout << "far particles projected " << consolidation->GetNumberOfProjectedParticles()
+            << ", h " << consolidation->GetComputedSupportRadius() << "\n";
+  EXPECT_LE(q->GetOutlierResidue(), 0.0005);
+  EXPECT_LE(q->GetAccuracyMean(), 0.0005);
+  EXPECT_GE(q->GetHoleFill(), 0.7);
+}
+
 // Five separate pieces 0.03, 0.05, 0.08 and 0.12 apart, seen from four sides 20 degrees above,
 // 2 % outliers, 200k points (h = 0.064): on this scan and draw the gaps from 0.05 (0.8 h) up stay
 // open, so the output has at least four pieces; the gap of 0.03 (0.47 h) is bridged, as it is
