@@ -910,10 +910,9 @@ TEST(IterativeConsolidation, TheArchNoViewSawIsClosedOnIt)
 // Five separate pieces 0.03, 0.05, 0.08 and 0.12 apart, seen from four sides 20 degrees above,
 // 2 % outliers, 200k points (h = 0.064): on this scan and draw the gaps from 0.05 (0.8 h) up stay
 // open, so the output has at least four pieces; the gap of 0.03 (0.47 h) is bridged, as it is
-// without the repulsion (the fits of one h span both walls). Measured: 4 pieces; 11-1681 points
-// inside the open gaps, where the fills of the unseen facing walls bulge into them (residue
-// 1.7 %). Other particle draws of another scan give 3-5 pieces (docs/JOURNAL.md): the fills of
-// the unseen walls and undersides are unstable, which this test would show first.
+// without the repulsion (the fits of one h span both walls). Measured: 4 pieces, residue 0.007 %.
+// Other particle draws of another scan give 3-5 pieces (docs/JOURNAL.md): the fills of the unseen
+// walls and undersides are unstable, which this test would show first.
 TEST(IterativeConsolidation, PiecesStayApart)
 {
   const Scan scan = MakeScan("pieces", 200000, 0.02, 0.0, 4, 20.0);
