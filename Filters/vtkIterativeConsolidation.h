@@ -57,8 +57,8 @@
  * (a border where the data end, or the rim of a hole left open: its neighbours within h leave an
  * empty arc wider than 150 degrees) moves back along the middle of that arc to where the data end
  * (the third farthest scanned point within h ahead of it, so that a stray point past the border
- * does not count), repeated until no rim particle lies past its data (docs/ALGORITHM.md,
- * "Rims held at the data's edge").
+ * does not count), repeated until no rim particle lies past its data, at most four times
+ * (docs/ALGORITHM.md, "Rims held at the data's edge").
  *
  * Output 0 (OutputMode Consolidated, the default): all final particles up-sampled to
  * TargetSpacing (0: automatic, see there), with Normals, Inserted (0 for particles, 1 for refined
